@@ -1,0 +1,17 @@
+# The CLI: .prm handling (deal.II ParameterHandler) and one file per command.
+add_library(beltsim_app STATIC
+  case_parameters.cc
+  cli.cc
+  command_registry.cc
+  parameters/material_parameters.cc
+  parameters/pad_parameters.cc
+  parameters/trough_parameters.cc
+  theory_command.cc)
+target_link_libraries(beltsim_app beltsim_theory beltsim_output nlohmann_json::nlohmann_json)
+beltsim_dealii_target(beltsim_app)
+
+add_executable(beltsim main.cc)
+target_link_libraries(beltsim beltsim_app)
+beltsim_dealii_target(beltsim)
+# The CLI contract names build/beltsim.
+set_target_properties(beltsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,170 @@
+#include "app/cli.h"
+
+#include "app/case_parameters.h"
+#include "app/command_registry.h"
+#include "app/input_error.h"
+#include "output/atomic_file.h"
+
+#include <chrono>
+#include <ctime>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace beltsim::app {
+namespace {
+
+constexpr int exit_success = 0;
+constexpr int exit_runtime_failure = 1;
+constexpr int exit_bad_input = 2;
+
+struct Arguments {
+  std::string command;
+  std::optional<std::filesystem::path> case_file;
+  std::vector<std::string> overrides;
+  std::optional<std::filesystem::path> output_dir;
+  bool json = false;
+  bool help = false;
+};
+
+const char *usage =
+    "usage: beltsim <command> [CASE.prm] [--set \"section/key=value\"]... [--output DIR] [--json]\n"
+    "       beltsim <command> --help\n";
+
+Arguments parse_arguments(const std::vector<std::string> &args)
+{
+  Arguments parsed;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string &arg = args[i];
+    const auto value = [&](const std::string &option) {
+      if (i + 1 >= args.size())
+        throw InputError(option + " needs a value");
+      return args[++i];
+    };
+    if (arg == "--help" || arg == "-h")
+      parsed.help = true;
+    else if (arg == "--json")
+      parsed.json = true;
+    else if (arg == "--set")
+      parsed.overrides.push_back(value(arg));
+    else if (arg.rfind("--set=", 0) == 0)
+      parsed.overrides.push_back(arg.substr(6));
+    else if (arg == "--output")
+      parsed.output_dir = value(arg);
+    else if (arg.rfind("--output=", 0) == 0)
+      parsed.output_dir = arg.substr(9);
+    else if (arg.rfind("-", 0) == 0)
+      throw InputError("unknown option '" + arg + "'\n" + usage);
+    else if (parsed.command.empty())
+      parsed.command = arg;
+    else if (!parsed.case_file)
+      parsed.case_file = arg;
+    else
+      throw InputError("unexpected argument '" + arg + "': only one case file is read\n" + usage);
+  }
+  return parsed;
+}
+
+std::string timestamp()
+{
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buffer;
+}
+
+// Default: out/<command>-<timestamp>, with a suffix if that already exists so
+// that no earlier run is ever overwritten by accident.
+std::filesystem::path make_output_dir(const Arguments &args)
+{
+  std::filesystem::path dir;
+  if (args.output_dir) {
+    dir = *args.output_dir;
+  } else {
+    const auto base = std::filesystem::path("out") / (args.command + "-" + timestamp());
+    dir = base;
+    for (int n = 2; std::filesystem::exists(dir); ++n)
+      dir = base.string() + "-" + std::to_string(n);
+  }
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error)
+    throw InputError("--output: cannot create directory " + dir.string() + ": " + error.message());
+  return dir;
+}
+
+void print_general_help(const std::vector<std::unique_ptr<Command>> &commands)
+{
+  std::cout << usage << "\ncommands:\n";
+  for (const auto &command : commands)
+    std::cout << "  " << command->name() << ": " << command->summary() << "\n";
+  std::cout << "\nOptions:\n"
+               "  --set \"a/b/key=value\"  override a parameter (repeatable; same validation as "
+               "the file)\n"
+               "  --output DIR           folder for every output (default out/<command>-<time>)\n"
+               "  --json                 print a one-line JSON summary as the last line of stdout\n"
+               "\nUnits are SI; angles are in degrees. Parameters of each command:\n";
+  for (const auto &command : commands)
+    std::cout << "\n[" << command->name() << "]\n" << CaseParameters(*command).help();
+}
+
+int run(const std::vector<std::string> &argv)
+{
+  auto commands = make_commands();
+  const Arguments args = parse_arguments(argv);
+  if (args.command.empty()) {
+    if (args.help) {
+      print_general_help(commands);
+      return exit_success;
+    }
+    throw InputError(std::string("no command given\n") + usage);
+  }
+  Command *command = nullptr;
+  for (auto &candidate : commands)
+    if (candidate->name() == args.command)
+      command = candidate.get();
+  if (command == nullptr)
+    throw InputError("unknown command '" + args.command + "' (beltsim --help lists them)");
+
+  CaseParameters parameters(*command);
+  if (args.help) {
+    std::cout << "beltsim " << command->name() << ": " << command->summary() << "\n"
+              << usage << "\nParameters (units in brackets, angles in degrees):\n"
+              << parameters.help();
+    return exit_success;
+  }
+  if (args.case_file)
+    parameters.read_file(*args.case_file);
+  for (const auto &assignment : args.overrides)
+    parameters.apply_override(assignment);
+  command->parse_parameters(parameters.handler());
+
+  // Only now, with the input known good, is anything written.
+  const RunContext context{make_output_dir(args)};
+  output::write_file_atomically(context.output_dir / "parameters.prm", parameters.as_prm());
+  nlohmann::json summary = command->run(context);
+  summary["command"] = command->name();
+  summary["output_dir"] = context.output_dir.string();
+  if (args.json)
+    std::cout << summary.dump() << std::endl;
+  return exit_success;
+}
+
+} // namespace
+
+int run_cli(int argc, char **argv)
+{
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const InputError &error) {
+    std::cerr << "beltsim: bad input: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const std::exception &error) {
+    std::cerr << "beltsim: error: " << error.what() << "\n";
+    return exit_runtime_failure;
+  }
+}
+
+} // namespace beltsim::app

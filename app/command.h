@@ -1,0 +1,36 @@
+#pragma once
+// One `beltsim <command>`.  The CLI declares the command's parameters, reads
+// the case file and --set overrides into them, lets the command parse and
+// validate them (before anything is written), and only then runs it.
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace beltsim::app {
+
+struct RunContext {
+  std::filesystem::path output_dir; ///< everything the run writes goes here
+};
+
+class Command {
+public:
+  virtual ~Command() = default;
+
+  virtual std::string name() const = 0;
+  virtual std::string summary() const = 0;
+
+  virtual void declare_parameters(dealii::ParameterHandler &prm) const = 0;
+
+  /// Reads and validates the parameters; throws InputError on bad input.
+  virtual void parse_parameters(dealii::ParameterHandler &prm) = 0;
+
+  /// Runs the command, prints its human-readable report to stdout and returns
+  /// the JSON summary (SI units, angles in degrees).
+  virtual nlohmann::json run(const RunContext &context) = 0;
+};
+
+} // namespace beltsim::app

@@ -1,0 +1,15 @@
+#include "app/command_registry.h"
+
+#include "app/theory_command.h"
+
+namespace beltsim::app {
+
+// Registration point: one line per command.
+std::vector<std::unique_ptr<Command>> make_commands()
+{
+  std::vector<std::unique_ptr<Command>> commands;
+  commands.push_back(std::make_unique<TheoryCommand>());
+  return commands;
+}
+
+} // namespace beltsim::app

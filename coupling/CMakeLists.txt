@@ -1,0 +1,1 @@
+# coupling: see docs/architecture.md

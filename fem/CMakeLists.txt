@@ -1,0 +1,1 @@
+# fem: see docs/architecture.md

@@ -1,0 +1,124 @@
+// The CLI contract: commands, --set, --json, --output, exit codes and messages.
+#include "tests/app/run_beltsim.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using beltsim::test::fresh_directory;
+using beltsim::test::run_beltsim;
+
+namespace {
+
+const std::string cases = std::string(BELTSIM_SOURCE_DIR) + "/cases/";
+
+} // namespace
+
+TEST(Cli, TheoryCasesReproduceTable1ThroughTheCli)
+{
+  struct Expected {
+    const char *file;
+    double theta_a, theta_p; // Table 1 [deg]
+  };
+  for (const auto &e : {Expected{"river_sand", 65, 42}, Expected{"gravel", 56, 38},
+                        Expected{"magnetite", 70, 40}}) {
+    const auto dir = fresh_directory(std::string("theory_") + e.file);
+    const auto run = run_beltsim("theory " + cases + "theory_" + e.file + ".prm --json --output " + dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto summary = run.summary();
+    EXPECT_NEAR(summary["theta_a_deg"].get<double>(), e.theta_a, 1.0) << e.file;
+    EXPECT_NEAR(summary["theta_p_deg"].get<double>(), e.theta_p, 1.0) << e.file;
+    for (const char *file : {"summary.json", "parameters.prm", "theory.h5", "trial_wedges.csv"})
+      EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  }
+}
+
+TEST(Cli, JsonSummaryIsTheLastLineAndCarriesTheContractKeys)
+{
+  const auto run = run_beltsim("theory --json --output " + fresh_directory("keys"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = run.summary();
+  for (const char *key :
+       {"theta_a_deg", "theta_p_deg", "active_force_N_per_m", "passive_force_N_per_m",
+        "active_normal_force_N", "passive_normal_force_N", "active_normal_pressure_Pa",
+        "passive_normal_pressure_Pa"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+}
+
+TEST(Cli, SetOverridesWithTheSameValidation)
+{
+  const auto heavier = run_beltsim("theory --json --set \"material/bulk density=3180\" --output " +
+                                   fresh_directory("heavier"));
+  const auto normal = run_beltsim("theory --json --output " + fresh_directory("normal"));
+  ASSERT_EQ(heavier.exit_code, 0) << heavier.err;
+  // Thrust is proportional to the unit weight.
+  EXPECT_NEAR(heavier.summary()["active_force_N_per_m"].get<double>(),
+              2.0 * normal.summary()["active_force_N_per_m"].get<double>(), 1e-9 * 200);
+
+  const auto bad = run_beltsim("theory --set \"material/bulk density=-1\"");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("material/bulk density"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("-1"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("1...25000"), std::string::npos) << bad.err;
+
+  const auto unknown = run_beltsim("theory --set \"material/bulk densty=1\"");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("bulk densty"), std::string::npos) << unknown.err;
+}
+
+TEST(Cli, BadValueInFileNamesFileLineAndParameter)
+{
+  const auto dir = fresh_directory("badfile");
+  {
+    std::ofstream prm(dir + "/bad.prm");
+    prm << "subsection trough\n  set wing angle = 35\nend\nsubsection material\n"
+           "  set wall friction angle = 95\nend\n";
+  }
+  const auto run = run_beltsim("theory " + dir + "/bad.prm --output " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.prm:5"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("material/wall friction angle"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("0...89"), std::string::npos) << run.err;
+  // Bad input writes nothing.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(Cli, GeometryWithoutWedgeIsBadInputNotNaN)
+{
+  const auto passive = run_beltsim(
+      "theory --set \"trough/wing angle=60\" --set \"material/internal friction angle=60\" "
+      "--set \"material/wall friction angle=40\" --set \"material/surcharge angle=30\"");
+  EXPECT_EQ(passive.exit_code, 2);
+  EXPECT_NE(passive.err.find("no passive wedge"), std::string::npos) << passive.err;
+
+  const auto narrow = run_beltsim("theory " + cases + "theory_magnetite.prm --set "
+                                  "\"trough/half width=0.2\"");
+  EXPECT_EQ(narrow.exit_code, 2);
+  EXPECT_NE(narrow.err.find("half width"), std::string::npos) << narrow.err;
+  EXPECT_EQ(narrow.out.find("nan"), std::string::npos);
+}
+
+TEST(Cli, WrittenParameterFileReproducesTheRun)
+{
+  const auto first_dir = fresh_directory("first");
+  const auto first = run_beltsim("theory " + cases + "theory_gravel.prm --json --output " + first_dir);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto again = run_beltsim("theory " + first_dir + "/parameters.prm --json --output " +
+                                 fresh_directory("again"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(first.summary()["passive_force_N_per_m"], again.summary()["passive_force_N_per_m"]);
+}
+
+TEST(Cli, HelpListsParametersWithUnitsAndDefaults)
+{
+  for (const char *args : {"--help", "theory --help"}) {
+    const auto help = run_beltsim(args);
+    EXPECT_EQ(help.exit_code, 0);
+    EXPECT_NE(help.out.find("material/bulk density = 1590"), std::string::npos) << args;
+    EXPECT_NE(help.out.find("[kg/m^3]"), std::string::npos) << args;
+    EXPECT_NE(help.out.find("trough/wing angle = 35"), std::string::npos) << args;
+  }
+  EXPECT_EQ(run_beltsim("nosuchcommand").exit_code, 2);
+  EXPECT_EQ(run_beltsim("theory --bogus").exit_code, 2);
+}

@@ -1,0 +1,46 @@
+#include "tests/app/run_beltsim.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace beltsim::test {
+
+nlohmann::json ProcessResult::summary() const
+{
+  auto end = out.find_last_not_of('\n');
+  auto start = out.rfind('\n', end);
+  return nlohmann::json::parse(out.substr(start == std::string::npos ? 0 : start + 1,
+                                          end - (start == std::string::npos ? 0 : start + 1) + 1));
+}
+
+ProcessResult run_beltsim(const std::string &arguments)
+{
+  const std::string err_file = fresh_directory("stderr") + "/err.txt";
+  const std::string command =
+      std::string(BELTSIM_BINARY) + " " + arguments + " 2>" + err_file;
+  FILE *pipe = ::popen(command.c_str(), "r");
+  ProcessResult result{-1, "", ""};
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    result.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::ostringstream text;
+  text << err.rdbuf();
+  result.err = text.str();
+  return result;
+}
+
+std::string fresh_directory(const std::string &name)
+{
+  const auto dir = std::filesystem::current_path() / "test-output" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+} // namespace beltsim::test

@@ -1,0 +1,24 @@
+#pragma once
+// Runs the beltsim executable as a user would, capturing exit code and output.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace beltsim::test {
+
+struct ProcessResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+  /// The one-line JSON summary: the last line of stdout.
+  nlohmann::json summary() const;
+};
+
+/// `arguments` is appended to the binary's path as a shell command line.
+ProcessResult run_beltsim(const std::string &arguments);
+
+/// A fresh, empty folder under the test's working directory.
+std::string fresh_directory(const std::string &name);
+
+} // namespace beltsim::test

@@ -1,0 +1,1 @@
+beltsim_test(krause_hettler_wedge_test SOURCES krause_hettler_wedge_test.cc LIBS beltsim_theory)
