@@ -10,6 +10,10 @@
 #include <filesystem>
 #include <string>
 
+// deal.II's exported flags carry -std=c++17; beltsim_dealii_target() appends
+// -std=c++20 after them.  This fails the build if that ever stops working.
+static_assert(__cplusplus >= 202002L, "targets using deal.II must compile as C++20");
+
 namespace beltsim::app {
 
 struct RunContext {
