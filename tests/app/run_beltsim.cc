@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace beltsim::test {
 
@@ -18,7 +19,12 @@ nlohmann::json ProcessResult::summary() const
 
 ProcessResult run_beltsim(const std::string &arguments)
 {
-  const std::string err_file = fresh_directory("stderr") + "/err.txt";
+  // ctest runs tests in parallel processes: every call gets its own file.
+  static int calls = 0;
+  const auto err_dir = std::filesystem::current_path() / "test-output" / "stderr";
+  std::filesystem::create_directories(err_dir);
+  const std::string err_file =
+      (err_dir / (std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt")).string();
   const std::string command =
       std::string(BELTSIM_BINARY) + " " + arguments + " 2>" + err_file;
   FILE *pipe = ::popen(command.c_str(), "r");
@@ -32,6 +38,7 @@ ProcessResult run_beltsim(const std::string &arguments)
   std::ostringstream text;
   text << err.rdbuf();
   result.err = text.str();
+  std::filesystem::remove(err_file);
   return result;
 }
 
