@@ -1,1 +1,32 @@
-# dem: see docs/architecture.md
+# dem: the particle engine.  Depends only on Eigen, the C++ standard library and OpenMP.
+beltsim_plain_library(beltsim_dem SOURCES
+  contact/contact_model.cc
+  contact/hertz_mindlin.cc
+  contact/linear_spring_dashpot.cc
+  contact/restitution.cc
+  contact/rolling_resistance.cc
+  materials/material_table.cc
+  neighbour/linked_cells.cc
+  neighbour/verlet_list.cc
+  particles/particle_store.cc
+  particles/size_distribution.cc
+  sensors/contact_monitor.cc
+  sensors/load_profile.cc
+  sensors/pressure_pad.cc
+  sensors/sensor.cc
+  system/coefficient_table.cc
+  system/dem_system.cc
+  system/force_buffers.cc
+  system/particle_contacts.cc
+  system/time_step_check.cc
+  system/velocity_verlet.cc
+  system/wall_contacts.cc
+  walls/mesh_candidates.cc
+  walls/mesh_contact.cc
+  walls/stl_reader.cc
+  walls/triangle_mesh.cc
+  walls/wall_kinematics.cc
+  walls/wall_loads.cc
+  walls/wall_set.cc
+)
+target_link_libraries(beltsim_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

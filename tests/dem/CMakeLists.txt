@@ -1,1 +1,15 @@
-
+# Tests of the DEM engine, one executable per concept, named like the file under test.
+set(dem_tests
+  contact/restitution
+  contact/hertz_mindlin
+  contact/linear_spring_dashpot
+  contact/tangential_spring
+  contact/rolling_resistance
+  system/velocity_verlet
+  system/particle_contacts
+  system/dem_system
+)
+foreach(t ${dem_tests})
+  string(REPLACE "/" "_" name "dem_${t}_test")
+  beltsim_test(${name} SOURCES ${t}_test.cc LIBS beltsim_dem)
+endforeach()

@@ -1,0 +1,33 @@
+#include "dem/contact/hertz_mindlin.h"
+
+#include "dem/contact/restitution.h"
+
+#include <numbers>
+
+namespace beltsim::dem {
+
+PairCoefficients HertzMindlin::coefficients(const Material& a, const Material& b,
+                                            const PairProperties& p) const
+{
+  PairCoefficients c;
+  const double na = a.poisson_ratio, nb = b.poisson_ratio;
+  c.youngs_eff = 1.0 / ((1.0 - na * na) / a.youngs_modulus + (1.0 - nb * nb) / b.youngs_modulus);
+  c.shear_eff = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / a.youngs_modulus +
+                       2.0 * (2.0 - nb) * (1.0 + nb) / b.youngs_modulus);
+  c.beta = damping_ratio_from_restitution(p.restitution);
+  c.friction = p.friction;
+  c.rolling_friction = p.rolling_friction;
+  c.rolling_damping = p.rolling_damping;
+  c.cohesion = p.cohesion_energy_density;
+  return c;
+}
+
+double HertzMindlin::critical_time(const Material& a, const PairCoefficients&, double r,
+                                   double) const
+{
+  // Rayleigh time T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) (e.g. Li et al. 2005).
+  const double g = a.youngs_modulus / (2.0 * (1.0 + a.poisson_ratio));
+  return std::numbers::pi * r * std::sqrt(a.density / g) / (0.1631 * a.poisson_ratio + 0.8766);
+}
+
+} // namespace beltsim::dem

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "dem/contact/contact_model.h"
+
+#include <cmath>
+
+namespace beltsim::dem {
+
+// Hertz normal force with Mindlin tangential stiffness and Tsuji-type damping, in the form used by
+// LIGGGHTS (Di Renzo & Di Maio 2004; Tsuji et al. 1992):
+//   kn = 4/3 E* sqrt(R* d),  Sn = 2 E* sqrt(R* d),  St = 8 G* sqrt(R* d),
+//   gamma_n = -2 sqrt(5/6) beta sqrt(Sn m*),  gamma_t = -2 sqrt(5/6) beta sqrt(St m*).
+// beta from the restitution (restitution.h).
+class HertzMindlin final : public ContactModel
+{
+public:
+  ContactModelKind kind() const override { return ContactModelKind::hertz_mindlin; }
+  PairCoefficients coefficients(const Material& a, const Material& b,
+                                const PairProperties& p) const override;
+  ContactStiffness stiffness(const PairCoefficients& c, double overlap, double r_eff,
+                             double m_eff) const override
+  {
+    const double sqrt_rd = std::sqrt(r_eff * overlap);
+    const double sn = 2.0 * c.youngs_eff * sqrt_rd;
+    const double st = 8.0 * c.shear_eff * sqrt_rd;
+    constexpr double two_sqrt_5_6 = 1.8257418583505538; // 2 sqrt(5/6)
+    return {2.0 / 3.0 * sn, -two_sqrt_5_6 * c.beta * std::sqrt(sn * m_eff), st,
+            -two_sqrt_5_6 * c.beta * std::sqrt(st * m_eff)};
+  }
+  // U = 8/15 E* sqrt(R*) d^(5/2), the integral of 4/3 E* sqrt(R*) d^(3/2).
+  double elastic_energy(const PairCoefficients& c, double overlap, double r_eff) const override
+  {
+    return 8.0 / 15.0 * c.youngs_eff * std::sqrt(r_eff) * std::pow(overlap, 2.5);
+  }
+  double critical_time(const Material& a, const PairCoefficients& c, double r,
+                       double m) const override;
+};
+
+} // namespace beltsim::dem

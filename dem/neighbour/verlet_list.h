@@ -1,0 +1,75 @@
+#pragma once
+
+#include "dem/core/vec3.h"
+#include "dem/neighbour/linked_cells.h"
+#include "dem/particles/particle_store.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace beltsim::dem {
+
+// Contact history carried by one listed pair, oriented from the row particle i to partner j.
+struct PairHistory
+{
+  Vec3 tangential = Vec3::Zero();
+  Vec3 rolling = Vec3::Zero();
+  bool touching = false;
+};
+
+// Half Verlet list (each pair once, j > i in local order) over owned and ghost particles, built
+// with linked cells and a skin.  Pairs of two ghosts are left out, and of the two periodic images
+// of one pair only the one whose owned particle has the smaller global id is kept, so every
+// physical pair appears once.  Contact history survives rebuilds, re-sorting and periodic wraps
+// because it is matched by the pair's global ids.
+class VerletList
+{
+public:
+  // Rebuilds the list for cutoff r_i + r_j + skin and records the positions for the
+  // displacement criterion.
+  void build(const ParticleStore& p, double skin);
+  // True once some owned particle moved more than skin/2 since the last build, so that a pair
+  // could have closed the skin from both sides.
+  bool needs_rebuild(const ParticleStore& p) const { return 2.0 * max_displacement(p) > skin_; }
+  double max_displacement(const ParticleStore& p) const;
+
+  std::size_t n_rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  std::size_t n_pairs() const { return partner_.size(); }
+  std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
+  std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
+  std::size_t partner(std::size_t k) const { return partner_[k]; }
+  PairHistory& history(std::size_t k) { return history_[k]; }
+  const PairHistory& history(std::size_t k) const { return history_[k]; }
+  const LinkedCells& cells() const { return cells_; }
+  double skin() const { return skin_; }
+
+  // Remembers the history of the touching pairs by global ids; call before the particles are
+  // wrapped, removed or re-sorted, then build().
+  void capture_history(const ParticleStore& p);
+
+  // Touching pairs by global ids (id_i, id_j as listed) with their history: restart support.
+  struct Entry
+  {
+    std::int64_t a, b;
+    PairHistory h;
+  };
+  std::vector<Entry> touching_entries(const ParticleStore& p) const;
+  // History to be matched by the next build() (replaces what the current list holds).
+  void set_pending_history(std::vector<Entry> entries);
+
+private:
+  void apply_pending(const ParticleStore& p);
+
+  double skin_ = 0.0;
+  LinkedCells cells_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::size_t> partner_;
+  std::vector<PairHistory> history_;
+  std::vector<Vec3> x_at_build_;
+  // Sorted by (min id, max id); filled from the old list just before a rebuild.
+  std::vector<Entry> pending_;
+  bool pending_given_ = false;
+};
+
+} // namespace beltsim::dem

@@ -1,0 +1,36 @@
+#include "dem/sensors/contact_monitor.h"
+
+namespace beltsim::dem {
+
+ContactMonitor::ContactMonitor(double interval)
+    : interval_(interval), kinetic_{"kinetic_energy", "J", {}, {}},
+      rotational_{"rotational_energy", "J", {}, {}}, pair_contacts_{"pair_contacts", "1", {}, {}},
+      wall_contacts_{"wall_contacts", "1", {}, {}}, coordination_{
+                                                        "coordination_number", "1", {}, {}}
+{
+}
+
+void ContactMonitor::record(const SensorContext& c)
+{
+  if (c.time < next_ * (1.0 - 1e-12))
+    return;
+  next_ = c.time + interval_;
+  double kin = 0.0, rot = 0.0;
+  const ParticleStore& p = c.particles;
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    kin += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+    rot += 0.5 * p.inertia[i] * p.omega[i].squaredNorm();
+  }
+  const double n = static_cast<double>(p.n_owned());
+  const auto push = [&](TimeSeries& s, double v) {
+    s.time.push_back(c.time);
+    s.value.push_back(v);
+  };
+  push(kinetic_, kin);
+  push(rotational_, rot);
+  push(pair_contacts_, static_cast<double>(c.pair_contacts));
+  push(wall_contacts_, static_cast<double>(c.wall_contact_count));
+  push(coordination_, n > 0 ? 2.0 * static_cast<double>(c.pair_contacts) / n : 0.0);
+}
+
+} // namespace beltsim::dem

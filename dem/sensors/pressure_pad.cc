@@ -1,0 +1,41 @@
+#include "dem/sensors/pressure_pad.h"
+
+#include <cmath>
+
+namespace beltsim::dem {
+
+PressurePad::PressurePad(const PressurePadSettings& s) : s_(s)
+{
+  s_.axis_u.normalize();
+  s_.axis_v.normalize();
+  pressure_.name = s.name;
+  pressure_.unit = "Pa";
+}
+
+bool PressurePad::contains(const Vec3& p) const
+{
+  const Vec3 d = p - s_.centre;
+  return std::abs(d.dot(s_.axis_u)) <= 0.5 * s_.length_u &&
+         std::abs(d.dot(s_.axis_v)) <= 0.5 * s_.length_v;
+}
+
+void PressurePad::record(const SensorContext& c)
+{
+  double force = 0.0;
+  for_each_wall_contact(c, [&](const WallContactRecord& r) {
+    if (r.wall != s_.wall)
+      return;
+    const SurfaceLoad load = surface_load(c.walls, r);
+    if (contains(load.reference_point))
+      force += load.normal_force;
+  });
+  force_time_ += force * c.dt;
+  elapsed_ += c.dt;
+  if (elapsed_ >= s_.interval * (1.0 - 1e-9)) {
+    pressure_.time.push_back(c.time);
+    pressure_.value.push_back(force_time_ / (elapsed_ * s_.length_u * s_.length_v));
+    force_time_ = elapsed_ = 0.0;
+  }
+}
+
+} // namespace beltsim::dem

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "dem/sensors/sensor.h"
+
+namespace beltsim::dem {
+
+// A rectangle on a wall surface, given in the wall's reference frame (for a mesh: its unmoved,
+// undeformed position), e.g. a 55 x 55 mm pad on a rig side.
+struct PressurePadSettings
+{
+  std::string name = "pad";
+  int wall = 0;
+  Vec3 centre = Vec3::Zero();
+  Vec3 axis_u = Vec3::UnitX(); // in-surface unit axes
+  Vec3 axis_v = Vec3::UnitY();
+  double length_u = 0.055;
+  double length_v = 0.055;
+  double interval = 1e-3; // sampling interval [s]; each sample is the mean over the interval
+};
+
+// Normal force of the particles on the pad divided by its area, as a time series [Pa].
+class PressurePad final : public Sensor
+{
+public:
+  explicit PressurePad(const PressurePadSettings& s);
+  void record(const SensorContext& c) override;
+  std::vector<const TimeSeries*> series() const override { return {&pressure_}; }
+  const TimeSeries& pressure() const { return pressure_; }
+  bool contains(const Vec3& reference_point) const;
+
+private:
+  PressurePadSettings s_;
+  TimeSeries pressure_;
+  double force_time_ = 0.0; // integral of the normal force over the current interval [N s]
+  double elapsed_ = 0.0;
+};
+
+} // namespace beltsim::dem

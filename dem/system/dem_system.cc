@@ -1,0 +1,261 @@
+#include "dem/system/dem_system.h"
+
+#include "dem/core/parallel.h"
+#include "dem/system/velocity_verlet.h"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <stdexcept>
+
+namespace beltsim::dem {
+
+DemSystem::DemSystem(const DemSettings& settings, const MaterialTable& materials)
+    : s_(settings), materials_(materials), model_(make_contact_model(settings.contact_model)),
+      rolling_(make_rolling_resistance(settings.rolling_model)), coefficients_(*model_, materials_)
+{
+  if (!(s_.time_step > 0.0) || !(s_.skin > 0.0))
+    throw std::invalid_argument("DemSystem: time step and skin must be positive");
+}
+
+std::int64_t DemSystem::add_particle(const Vec3& x, double radius, int material)
+{
+  if (material < 0 || material >= materials_.size())
+    throw std::out_of_range("DemSystem::add_particle: unknown material");
+  p_.clear_ghosts();
+  p_.add(next_id_, x, radius, materials_.material(material).density, material);
+  rebuild_requested_ = true;
+  return next_id_++;
+}
+
+WallLoads& DemSystem::wall_loads(int wall)
+{
+  const TriangleMesh& mesh = walls_.mesh(wall);
+  if (loads_.size() < static_cast<std::size_t>(walls_.size()))
+    loads_.resize(walls_.size());
+  if (!loads_[wall])
+    loads_[wall] = std::make_unique<WallLoads>(mesh.n_triangles(), mesh.n_vertices());
+  return *loads_[wall];
+}
+
+TimeStepCheck DemSystem::check_time_step() const
+{
+  return dem::check_time_step(s_.time_step, s_.max_time_step_fraction, *model_, materials_,
+                              coefficients_, p_);
+}
+
+void DemSystem::restore_clock(double time, long steps, long steps_since_sort, std::size_t removed,
+                              std::int64_t next_id)
+{
+  time_ = time;
+  steps_ = steps;
+  steps_since_sort_ = steps_since_sort;
+  removed_ = removed;
+  next_id_ = next_id;
+  prepared_ = true; // forces were restored with the particles
+  rebuild_requested_ = true;
+}
+
+void DemSystem::prepare()
+{
+  // Forces at t0, so that the first half kick of velocity Verlet has them.
+  check_time_step();
+  update_walls();
+  update_neighbours();
+  compute_contact_forces();
+  apply_wall_forces();
+  apply_body_forces();
+  prepared_ = true;
+}
+
+void DemSystem::step()
+{
+  if (!prepared_)
+    prepare();
+  advance_positions();
+  time_ += s_.time_step;
+  update_walls();
+  update_neighbours();
+  compute_contact_forces();
+  apply_wall_forces();
+  apply_body_forces();
+  integrate();
+  record_sensors();
+  ++steps_;
+  ++steps_since_sort_;
+}
+
+void DemSystem::run(long n, std::ostream* progress, double progress_seconds)
+{
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last = start;
+  double particle_steps = 0.0;
+  for (long k = 0; k < n; ++k) {
+    step();
+    particle_steps += static_cast<double>(p_.n_owned());
+    if (!progress)
+      continue;
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - last).count() < progress_seconds && k + 1 < n)
+      continue;
+    last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double eta = elapsed / static_cast<double>(k + 1) * static_cast<double>(n - k - 1);
+    *progress << "dem: t = " << time_ << " s, step " << k + 1 << "/" << n << ", "
+              << particle_steps / elapsed << " particle-steps/s, ETA " << eta << " s" << std::endl;
+  }
+}
+
+void DemSystem::advance_positions()
+{
+  velocity_verlet_first_half(p_, s_.time_step, s_.integrate_rotation);
+}
+
+void DemSystem::update_walls()
+{
+  walls_.move_to(time_);
+}
+
+void DemSystem::update_neighbours()
+{
+  const double particle_move = list_.max_displacement(p_);
+  // A pair can close the skin from both sides, a particle and a wall likewise.
+  if (rebuild_requested_ || 2.0 * particle_move > s_.skin ||
+      particle_move + walls_.max_displacement() > s_.skin)
+    rebuild_neighbours();
+  else
+    p_.update_ghosts();
+}
+
+void DemSystem::rebuild_neighbours()
+{
+  list_.capture_history(p_);
+  p_.clear_ghosts();
+
+  // Wrap along the periodic axis and remove particles that left the domain.
+  const double lo = s_.domain_lower.x(), hi = s_.domain_upper.x(), period = hi - lo;
+  std::vector<char> keep(p_.n_owned(), 1);
+  std::size_t lost = 0;
+  for (std::size_t i = 0; i < p_.n_owned(); ++i) {
+    Vec3& x = p_.x[i];
+    if (s_.periodic_x)
+      x.x() -= period * std::floor((x.x() - lo) / period);
+    for (int d = s_.periodic_x ? 1 : 0; d < 3; ++d)
+      if (!(x[d] >= s_.domain_lower[d] && x[d] <= s_.domain_upper[d])) {
+        keep[i] = 0;
+        ++lost;
+        break;
+      }
+  }
+  if (lost > 0) {
+    p_.keep(keep);
+    removed_ += lost;
+  }
+
+  if (s_.sort_interval > 0 && (steps_since_sort_ >= s_.sort_interval || rebuilds_ == 0)) {
+    // Cell order: particles that interact sit close in memory.
+    double r_max = 0.0;
+    for (double r : p_.radius)
+      r_max = std::max(r_max, r);
+    LinkedCells cells;
+    cells.build(p_.x, p_.n_owned(), std::max(2.0 * r_max + s_.skin, 1e-12));
+    p_.permute(cells.members());
+    steps_since_sort_ = 0;
+  }
+
+  if (s_.periodic_x) {
+    double r_max = 0.0;
+    for (double r : p_.radius)
+      r_max = std::max(r_max, r);
+    const double margin = 2.0 * r_max + s_.skin;
+    if (period < 2.0 * margin)
+      throw std::runtime_error("periodic length must exceed twice the neighbour cutoff");
+    const std::size_t n = p_.n_owned();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p_.x[i].x() < lo + margin)
+        p_.add_ghost(i, Vec3(period, 0.0, 0.0));
+      if (p_.x[i].x() >= hi - margin)
+        p_.add_ghost(i, Vec3(-period, 0.0, 0.0));
+    }
+  }
+
+  list_.build(p_, s_.skin);
+  walls_.rebuild_candidates(p_, list_.cells(), s_.skin);
+  rebuild_requested_ = false;
+  ++rebuilds_;
+}
+
+void DemSystem::compute_contact_forces()
+{
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_.force[i].setZero();
+    p_.torque[i].setZero();
+  }
+  pair_contacts_ = compute_particle_contacts(law(), p_, list_, s_.time_step, buffers_);
+  p_.fold_ghost_forces();
+}
+
+void DemSystem::apply_wall_forces()
+{
+  wall_contact_count_ = apply_wall_contacts(law(), walls_, p_, s_.time_step, records_);
+  if (loads_.empty())
+    return;
+  for (auto& l : loads_)
+    if (l)
+      l->begin_step();
+  for (std::size_t i = 0; i < p_.n_owned(); ++i)
+    for (int s = 0; s < p_.wall_contact_count[i]; ++s) {
+      const WallContactRecord& r = records_[i * ParticleStore::max_wall_contacts + s];
+      if (static_cast<std::size_t>(r.wall) < loads_.size() && loads_[r.wall])
+        loads_[r.wall]->add(walls_.mesh(r.wall), r.triangle, r.bary, -r.force);
+    }
+  for (auto& l : loads_)
+    if (l)
+      l->end_step(time_, s_.time_step);
+}
+
+void DemSystem::apply_body_forces()
+{
+  const std::size_t n = p_.n_owned();
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
+  for (std::size_t i = 0; i < n; ++i)
+    p_.force[i] += p_.mass[i] * s_.gravity;
+}
+
+void DemSystem::integrate()
+{
+  velocity_verlet_second_half(p_, s_.time_step, s_.integrate_rotation);
+}
+
+void DemSystem::record_sensors()
+{
+  if (sensors_.empty())
+    return;
+  const SensorContext c{time_,          s_.time_step,       p_, walls_, records_,
+                        pair_contacts_, wall_contact_count_};
+  for (auto& s : sensors_)
+    s->record(c);
+}
+
+double DemSystem::kinetic_energy() const
+{
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.n_owned(); ++i)
+    e += 0.5 * p_.mass[i] * p_.v[i].squaredNorm() + 0.5 * p_.inertia[i] * p_.omega[i].squaredNorm();
+  return e;
+}
+
+double DemSystem::elastic_energy() const
+{
+  double e = particle_contact_energy(law(), p_, list_);
+  for (std::size_t i = 0; i < p_.n_owned(); ++i)
+    for (int s = 0; s < p_.wall_contact_count[i]; ++s) {
+      const WallContactRecord& r = records_[i * ParticleStore::max_wall_contacts + s];
+      e += model_->elastic_energy(coefficients_(p_.material[i], walls_.material(r.wall)), r.overlap,
+                                  p_.radius[i]);
+    }
+  return e;
+}
+
+} // namespace beltsim::dem

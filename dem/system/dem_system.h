@@ -1,0 +1,114 @@
+#pragma once
+
+#include "dem/materials/material_table.h"
+#include "dem/neighbour/verlet_list.h"
+#include "dem/sensors/sensor.h"
+#include "dem/system/coefficient_table.h"
+#include "dem/system/dem_settings.h"
+#include "dem/system/force_buffers.h"
+#include "dem/system/time_step_check.h"
+#include "dem/system/wall_contacts.h"
+#include "dem/walls/wall_loads.h"
+#include "dem/walls/wall_set.h"
+
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+namespace beltsim::dem {
+
+// A DEM scene: particles, walls, sensors and the time loop.
+//
+//   DemSystem dem(settings, materials);
+//   dem.add_particle(x, r, material);  dem.walls().add_mesh(...);  dem.add_sensor(...);
+//   dem.run(steps);
+class DemSystem
+{
+public:
+  DemSystem(const DemSettings& settings, const MaterialTable& materials);
+
+  // Adds an owned particle at rest (density from its material); returns its global id.
+  std::int64_t add_particle(const Vec3& x, double radius, int material);
+  ParticleStore& particles() { return p_; }
+  const ParticleStore& particles() const { return p_; }
+  WallSet& walls() { return walls_; }
+  const WallSet& walls() const { return walls_; }
+  // Loads on mesh wall `wall` (created on first use).
+  WallLoads& wall_loads(int wall);
+  template <class S>
+  S& add_sensor(std::unique_ptr<S> s)
+  {
+    S& ref = *s;
+    sensors_.push_back(std::move(s));
+    return ref;
+  }
+
+  // Checks the time step (throws if too large); done automatically before the first step.
+  TimeStepCheck check_time_step() const;
+  void step();
+  // Runs n steps; with a progress stream, prints simulated time, steps, particle-steps/s and ETA
+  // about every `progress_seconds` of wall-clock time.
+  void run(long n, std::ostream* progress = nullptr, double progress_seconds = 10.0);
+
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  const DemSettings& settings() const { return s_; }
+  // Gravity may change during a run, e.g. to tilt a scene after settling.
+  void set_gravity(const Vec3& g) { s_.gravity = g; }
+  std::size_t removed_particles() const { return removed_; }
+  std::size_t pair_contacts() const { return pair_contacts_; }
+  std::size_t wall_contact_count() const { return wall_contact_count_; }
+  const std::vector<WallContactRecord>& wall_contacts() const { return records_; }
+  double kinetic_energy() const;
+  // Elastic energy stored in all particle and wall contacts.
+  double elastic_energy() const;
+  std::size_t neighbour_rebuilds() const { return rebuilds_; }
+
+  // Restart support (see restart.h): a full rebuild before the next step, and the pieces of
+  // state that are not reachable through particles() and walls().
+  void request_rebuild() { rebuild_requested_ = true; }
+  VerletList& neighbour_list() { return list_; }
+  void restore_clock(double time, long steps, long steps_since_sort, std::size_t removed,
+                     std::int64_t next_id);
+  long steps_since_sort() const { return steps_since_sort_; }
+  std::int64_t next_id() const { return next_id_; }
+
+private:
+  void prepare();
+  void advance_positions();
+  void update_walls();
+  void update_neighbours();
+  void rebuild_neighbours();
+  void compute_contact_forces();
+  void apply_wall_forces();
+  void apply_body_forces();
+  void integrate();
+  void record_sensors();
+  ContactLaw law() const { return {*model_, rolling_.get(), coefficients_}; }
+
+  DemSettings s_;
+  MaterialTable materials_;
+  std::unique_ptr<ContactModel> model_;
+  std::unique_ptr<RollingResistance> rolling_;
+  CoefficientTable coefficients_;
+  ParticleStore p_;
+  WallSet walls_;
+  std::vector<std::unique_ptr<WallLoads>> loads_; // by wall id, null for walls without loads
+  std::vector<std::unique_ptr<Sensor>> sensors_;
+  VerletList list_;
+  ForceBuffers buffers_;
+  std::vector<WallContactRecord> records_;
+
+  double time_ = 0.0;
+  long steps_ = 0;
+  long steps_since_sort_ = 0;
+  bool prepared_ = false;
+  bool rebuild_requested_ = true;
+  std::size_t removed_ = 0;
+  std::size_t pair_contacts_ = 0;
+  std::size_t wall_contact_count_ = 0;
+  std::size_t rebuilds_ = 0;
+  std::int64_t next_id_ = 0;
+};
+
+} // namespace beltsim::dem

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "dem/contact/contact_model.h"
+#include "dem/contact/rolling_resistance.h"
+#include "dem/neighbour/verlet_list.h"
+#include "dem/system/coefficient_table.h"
+#include "dem/system/force_buffers.h"
+
+#include <cstddef>
+
+namespace beltsim::dem {
+
+struct ContactLaw
+{
+  const ContactModel& model;
+  const RollingResistance* rolling; // nullptr: no rolling resistance
+  const CoefficientTable& coefficients;
+};
+
+// Particle-particle contact forces over the half Verlet list, added to p.force and p.torque
+// (ghost slots included; fold them afterwards).  Updates the pair histories and returns the
+// number of touching pairs.
+std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,
+                                      double dt, ForceBuffers& buffers);
+
+// Elastic energy stored in the touching pairs.
+double particle_contact_energy(const ContactLaw& law, const ParticleStore& p,
+                               const VerletList& list);
+
+} // namespace beltsim::dem

@@ -1,0 +1,14 @@
+#pragma once
+
+#include "dem/particles/particle_store.h"
+
+namespace beltsim::dem {
+
+// Velocity Verlet for translation and rotation of the owned particles (spheres: isotropic
+// inertia, so no gyroscopic term):
+//   first half:  v += dt/2 F/m,  omega += dt/2 T/I,  x += dt v
+//   second half: v += dt/2 F/m,  omega += dt/2 T/I   (with the new forces)
+void velocity_verlet_first_half(ParticleStore& p, double dt, bool rotate);
+void velocity_verlet_second_half(ParticleStore& p, double dt, bool rotate);
+
+} // namespace beltsim::dem

@@ -1,0 +1,116 @@
+#include "dem/system/wall_contacts.h"
+
+#include "dem/contact/contact_force.h"
+#include "dem/contact/visit_contact_model.h"
+#include "dem/core/parallel.h"
+#include "dem/walls/mesh_contact.h"
+
+#include <array>
+
+namespace beltsim::dem {
+
+namespace {
+
+constexpr int max_contacts = ParticleStore::max_wall_contacts;
+
+// The history of the last step that a new contact continues, or nullptr.
+WallContactHistory* matching_history(std::array<WallContactHistory, max_contacts>& old,
+                                     std::array<bool, max_contacts>& taken, int n_old, int wall,
+                                     int triangle, const Vec3& normal)
+{
+  for (int s = 0; s < n_old; ++s)
+    if (!taken[s] && old[s].wall == wall && old[s].triangle == triangle)
+      return taken[s] = true, &old[s];
+  for (int s = 0; s < n_old; ++s)
+    if (!taken[s] && old[s].wall == wall && old[s].normal.dot(normal) > 0.99)
+      return taken[s] = true, &old[s];
+  return nullptr;
+}
+
+template <class Model>
+std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& walls,
+                      ParticleStore& p, double dt, std::vector<WallContactRecord>& records)
+{
+  const std::size_t n = p.n_owned();
+  records.resize(n * max_contacts);
+  std::size_t total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total) num_threads(threads_for(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<WallContactHistory, max_contacts> old;
+    std::array<bool, max_contacts> taken{};
+    const int n_old = p.wall_contact_count[i];
+    for (int s = 0; s < n_old; ++s)
+      old[s] = p.wall_contacts[i * max_contacts + s];
+    WallContactRecord* rec = &records[i * max_contacts];
+    int count = 0;
+    const Vec3 c = p.x[i];
+    const double r = p.radius[i];
+
+    // Collect this step's contacts: planes first, then meshes, in wall order.
+    std::array<Vec3, max_contacts> wall_velocity;
+    for (std::size_t k = 0; k < walls.planes().size() && count < max_contacts; ++k) {
+      const PlaneWall& w = walls.planes()[k];
+      const double dist = w.distance(c);
+      if (dist >= r)
+        continue;
+      rec[count] = {walls.plane_ids()[k], -1,      Vec3::Zero(), c - dist * w.normal, w.normal,
+                    Vec3::Zero(),         r - dist};
+      wall_velocity[count++] = w.tangential_surface_velocity();
+    }
+    for (std::size_t m = 0; m < walls.meshes().size() && count < max_contacts; ++m) {
+      const TriangleMesh& mesh = walls.meshes()[m];
+      const MeshCandidates& cand = walls.candidates(m);
+      std::array<MeshContact, max_contacts> found;
+      const int nf = find_mesh_contacts(mesh, cand.row(i), cand.row_size(i), c, r, found.data(),
+                                        max_contacts - count);
+      for (int f = 0; f < nf; ++f) {
+        rec[count] = {walls.mesh_ids()[m], found[f].triangle, found[f].bary,   found[f].point,
+                      found[f].normal,     Vec3::Zero(),      found[f].overlap};
+        wall_velocity[count++] = mesh.velocity_at(found[f].triangle, found[f].bary);
+      }
+    }
+
+    for (int s = 0; s < count; ++s) {
+      WallContactRecord& w = rec[s];
+      WallContactHistory h;
+      if (const WallContactHistory* prev =
+              matching_history(old, taken, n_old, w.wall, w.triangle, w.normal))
+        h = *prev;
+      h.wall = w.wall;
+      h.triangle = w.triangle;
+      h.normal = w.normal;
+      // The wall is a sphere of infinite radius and mass: R* = R, m* = m.
+      const double lever = r - w.overlap;
+      ContactKinematics kin;
+      kin.n = w.normal;
+      kin.overlap = w.overlap;
+      kin.r_eff = r;
+      kin.m_eff = p.mass[i];
+      kin.v_rel = p.v[i] - lever * p.omega[i].cross(w.normal) - wall_velocity[s];
+      kin.omega_rel = p.omega[i];
+      kin.inertia_eff = p.inertia[i] + p.mass[i] * r * r;
+      kin.contact_radius2 = r * r - lever * lever;
+      const ContactResult res =
+          contact_force(model, law.rolling, law.coefficients(p.material[i], walls.material(w.wall)),
+                        kin, h.tangential, h.rolling, dt);
+      w.force = res.force;
+      p.force[i] += res.force;
+      p.torque[i] += res.rolling_torque - lever * w.normal.cross(res.tangential);
+      p.wall_contacts[i * max_contacts + s] = h;
+    }
+    p.wall_contact_count[i] = count;
+    total += static_cast<std::size_t>(count);
+  }
+  return total;
+}
+
+} // namespace
+
+std::size_t apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
+                                double dt, std::vector<WallContactRecord>& records)
+{
+  return visit_contact_model(
+      law.model, [&](const auto& model) { return wall_loop(model, law, walls, p, dt, records); });
+}
+
+} // namespace beltsim::dem

@@ -1,0 +1,62 @@
+#include "dem/walls/wall_set.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace beltsim::dem {
+
+int WallSet::add_plane(const PlaneWall& w)
+{
+  PlaneWall p = w;
+  p.normal.normalize();
+  planes_.push_back(p);
+  plane_ids_.push_back(size());
+  entries_.push_back({false, planes_.size() - 1});
+  return size() - 1;
+}
+
+int WallSet::add_mesh(TriangleMesh mesh)
+{
+  meshes_.push_back(std::move(mesh));
+  mesh_ids_.push_back(size());
+  candidates_.emplace_back();
+  entries_.push_back({true, meshes_.size() - 1});
+  return size() - 1;
+}
+
+std::size_t WallSet::index_of(int wall, bool mesh) const
+{
+  const Entry& e = entries_.at(wall);
+  if (e.mesh != mesh)
+    throw std::invalid_argument(mesh ? "wall is not a mesh" : "wall is not a plane");
+  return e.index;
+}
+
+int WallSet::material(int wall) const
+{
+  return is_mesh(wall) ? mesh(wall).material() : plane(wall).material;
+}
+
+void WallSet::move_to(double t)
+{
+  for (auto& m : meshes_)
+    m.move_to(t);
+}
+
+double WallSet::max_displacement() const
+{
+  double d = 0.0;
+  for (const auto& m : meshes_)
+    d = std::max(d, m.max_displacement());
+  return d;
+}
+
+void WallSet::rebuild_candidates(const ParticleStore& p, const LinkedCells& cells, double skin)
+{
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    candidates_[m].build(meshes_[m], p, cells, skin);
+    meshes_[m].mark_positions();
+  }
+}
+
+} // namespace beltsim::dem

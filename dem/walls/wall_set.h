@@ -1,0 +1,55 @@
+#pragma once
+
+#include "dem/walls/mesh_candidates.h"
+#include "dem/walls/plane_wall.h"
+#include "dem/walls/triangle_mesh.h"
+
+#include <vector>
+
+namespace beltsim::dem {
+
+// All walls of a scene under one numbering: wall ids count planes and meshes in the order added.
+class WallSet
+{
+public:
+  int add_plane(const PlaneWall& w);
+  int add_mesh(TriangleMesh mesh);
+
+  int size() const { return static_cast<int>(entries_.size()); }
+  bool is_mesh(int wall) const { return entries_.at(wall).mesh; }
+  PlaneWall& plane(int wall) { return planes_.at(index_of(wall, false)); }
+  const PlaneWall& plane(int wall) const { return planes_.at(index_of(wall, false)); }
+  TriangleMesh& mesh(int wall) { return meshes_.at(index_of(wall, true)); }
+  const TriangleMesh& mesh(int wall) const { return meshes_.at(index_of(wall, true)); }
+  int material(int wall) const;
+
+  const std::vector<PlaneWall>& planes() const { return planes_; }
+  const std::vector<int>& plane_ids() const { return plane_ids_; }
+  std::vector<TriangleMesh>& meshes() { return meshes_; }
+  const std::vector<TriangleMesh>& meshes() const { return meshes_; }
+  const std::vector<int>& mesh_ids() const { return mesh_ids_; }
+  const MeshCandidates& candidates(std::size_t mesh_index) const { return candidates_[mesh_index]; }
+
+  // Moves the meshes with prescribed kinematics to time t.
+  void move_to(double t);
+  // Largest mesh vertex displacement since the last rebuild_candidates().
+  double max_displacement() const;
+  void rebuild_candidates(const ParticleStore& p, const LinkedCells& cells, double skin);
+
+private:
+  struct Entry
+  {
+    bool mesh;
+    std::size_t index;
+  };
+  std::size_t index_of(int wall, bool mesh) const;
+
+  std::vector<Entry> entries_;
+  std::vector<PlaneWall> planes_;
+  std::vector<int> plane_ids_;
+  std::vector<TriangleMesh> meshes_;
+  std::vector<int> mesh_ids_;
+  std::vector<MeshCandidates> candidates_;
+};
+
+} // namespace beltsim::dem
