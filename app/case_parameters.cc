@@ -2,9 +2,8 @@
 
 #include "app/input_error.h"
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -12,7 +11,7 @@
 namespace beltsim::app {
 namespace {
 
-std::string trim(const std::string &s)
+std::string trim(const std::string& s)
 {
   const auto first = s.find_first_not_of(" \t\r");
   if (first == std::string::npos)
@@ -21,7 +20,7 @@ std::string trim(const std::string &s)
 }
 
 // deal.II's messages span several indented lines; one line reads better.
-std::string one_line(const dealii::ExceptionBase &error)
+std::string one_line(const dealii::ExceptionBase& error)
 {
   std::ostringstream info;
   error.print_info(info);
@@ -32,19 +31,19 @@ std::string one_line(const dealii::ExceptionBase &error)
   return line;
 }
 
-std::string join(const std::vector<std::string> &parts, const std::string &key)
+std::string join(const std::vector<std::string>& parts, const std::string& key)
 {
   std::string path;
-  for (const auto &part : parts)
+  for (const auto& part : parts)
     path += part + "/";
   return path + key;
 }
 
 // Flattens the JSON listing of the declarations into "a/b/key" entries.
 template <typename Visit>
-void for_each_entry(const nlohmann::json &tree, const std::string &prefix, Visit &&visit)
+void for_each_entry(const nlohmann::json& tree, const std::string& prefix, Visit&& visit)
 {
-  for (const auto &[key, value] : tree.items()) {
+  for (const auto& [key, value] : tree.items()) {
     if (value.contains("default_value"))
       visit(prefix + key, value);
     else
@@ -54,32 +53,33 @@ void for_each_entry(const nlohmann::json &tree, const std::string &prefix, Visit
 
 } // namespace
 
-void declare_quantity(dealii::ParameterHandler &prm, const std::string &name,
-                      const std::string &default_value, const dealii::Patterns::PatternBase &pattern,
-                      const std::string &unit, const std::string &documentation)
+void declare_quantity(dealii::ParameterHandler& prm, const std::string& name,
+                      const std::string& default_value,
+                      const dealii::Patterns::PatternBase& pattern, const std::string& unit,
+                      const std::string& documentation)
 {
   prm.declare_entry(name, default_value, pattern, "[" + unit + "] " + documentation);
 }
 
-double get_angle(const dealii::ParameterHandler &prm, const std::string &name)
+double get_angle(const dealii::ParameterHandler& prm, const std::string& name)
 {
   return prm.get_double(name) * std::numbers::pi / 180.0;
 }
 
-CaseParameters::CaseParameters(const Command &command)
+CaseParameters::CaseParameters(const Command& command)
 {
   command.declare_parameters(prm_);
   std::ostringstream listing;
   prm_.print_parameters(listing, dealii::ParameterHandler::JSON);
   for_each_entry(nlohmann::json::parse(listing.str()), "",
-                 [this](const std::string &path, const nlohmann::json &entry) {
+                 [this](const std::string& path, const nlohmann::json& entry) {
                    entries_[path] = {entry["default_value"].get<std::string>(),
                                      entry["documentation"].get<std::string>(),
                                      entry["pattern_description"].get<std::string>()};
                  });
 }
 
-void CaseParameters::read_file(const std::filesystem::path &file)
+void CaseParameters::read_file(const std::filesystem::path& file)
 {
   // First pass: check every `set` line against the declarations ourselves, so
   // the message carries the full "section/key" path; resolve `include` lines
@@ -125,18 +125,19 @@ void CaseParameters::read_file(const std::filesystem::path &file)
   try {
     std::istringstream text(resolved.str());
     prm_.parse_input(text, file.string(), "", true);
-  } catch (const dealii::ExceptionBase &error) {
+  } catch (const dealii::ExceptionBase& error) {
     throw InputError(one_line(error));
   }
 }
 
-void CaseParameters::validate(const std::string &where, const std::string &path,
-                              const std::string &value) const
+void CaseParameters::validate(const std::string& where, const std::string& path,
+                              const std::string& value) const
 {
   const auto entry = entries_.find(path);
   if (entry == entries_.end())
-    throw InputError(where + ": unknown parameter '" + path + "' (beltsim <command> --help lists them)");
-  const auto &info = entry->second;
+    throw InputError(where + ": unknown parameter '" + path +
+                     "' (beltsim <command> --help lists them)");
+  const auto& info = entry->second;
   if (!dealii::Patterns::pattern_factory(info.pattern)->match(value)) {
     const std::string unit = info.documentation.substr(0, info.documentation.find(']') + 1);
     throw InputError(where + ": parameter '" + path + "' " + unit + " has value '" + value +
@@ -144,7 +145,7 @@ void CaseParameters::validate(const std::string &where, const std::string &path,
   }
 }
 
-void CaseParameters::apply_override(const std::string &assignment)
+void CaseParameters::apply_override(const std::string& assignment)
 {
   const std::string where = "--set \"" + assignment + "\"";
   const auto equals = assignment.find('=');
@@ -160,7 +161,7 @@ void CaseParameters::apply_override(const std::string &assignment)
     sections.push_back(key.substr(0, slash));
     key = key.substr(slash + 1);
   }
-  for (const auto &section : sections)
+  for (const auto& section : sections)
     prm_.enter_subsection(section);
   prm_.set(key, value);
   for (std::size_t i = 0; i < sections.size(); ++i)
@@ -177,7 +178,7 @@ std::string CaseParameters::as_prm() const
 std::string CaseParameters::help() const
 {
   std::ostringstream out;
-  for (const auto &[path, info] : entries_)
+  for (const auto& [path, info] : entries_)
     out << "  " << path << " = " << info.default_value << "\n      " << info.documentation
         << "\n      allowed: " << info.pattern << "\n";
   return out.str();

@@ -7,7 +7,6 @@
 #include "app/command.h"
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <filesystem>
 #include <map>
 #include <string>
@@ -16,24 +15,26 @@ namespace beltsim::app {
 
 /// Declares an entry whose documentation starts with its unit, e.g. "[m]",
 /// so that --help and the written .prm show the unit beside the value.
-void declare_quantity(dealii::ParameterHandler &prm, const std::string &name,
-                      const std::string &default_value, const dealii::Patterns::PatternBase &pattern,
-                      const std::string &unit, const std::string &documentation);
+void declare_quantity(dealii::ParameterHandler& prm, const std::string& name,
+                      const std::string& default_value,
+                      const dealii::Patterns::PatternBase& pattern, const std::string& unit,
+                      const std::string& documentation);
 
 /// Reads an entry given in degrees and returns it in radians.
-double get_angle(const dealii::ParameterHandler &prm, const std::string &name);
+double get_angle(const dealii::ParameterHandler& prm, const std::string& name);
 
-class CaseParameters {
+class CaseParameters
+{
 public:
-  explicit CaseParameters(const Command &command);
+  explicit CaseParameters(const Command& command);
 
-  dealii::ParameterHandler &handler() { return prm_; }
+  dealii::ParameterHandler& handler() { return prm_; }
 
   /// Reads a .prm file.  `include` lines are resolved relative to the file.
-  void read_file(const std::filesystem::path &file);
+  void read_file(const std::filesystem::path& file);
 
   /// Applies one --set "section/sub/key=value" with the file's validation.
-  void apply_override(const std::string &assignment);
+  void apply_override(const std::string& assignment);
 
   /// The parameters as actually used, in .prm syntax with documentation.
   std::string as_prm() const;
@@ -43,9 +44,10 @@ public:
 
 private:
   /// Throws InputError unless `path` is declared and `value` matches it.
-  void validate(const std::string &where, const std::string &path, const std::string &value) const;
+  void validate(const std::string& where, const std::string& path, const std::string& value) const;
 
-  struct EntryInfo {
+  struct EntryInfo
+  {
     std::string default_value;
     std::string documentation;
     std::string pattern;

@@ -20,7 +20,8 @@ constexpr int exit_success = 0;
 constexpr int exit_runtime_failure = 1;
 constexpr int exit_bad_input = 2;
 
-struct Arguments {
+struct Arguments
+{
   std::string command;
   std::optional<std::filesystem::path> case_file;
   std::vector<std::string> overrides;
@@ -29,16 +30,16 @@ struct Arguments {
   bool help = false;
 };
 
-const char *usage =
+const char* usage =
     "usage: beltsim <command> [CASE.prm] [--set \"section/key=value\"]... [--output DIR] [--json]\n"
     "       beltsim <command> --help\n";
 
-Arguments parse_arguments(const std::vector<std::string> &args)
+Arguments parse_arguments(const std::vector<std::string>& args)
 {
   Arguments parsed;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string &arg = args[i];
-    const auto value = [&](const std::string &option) {
+    const std::string& arg = args[i];
+    const auto value = [&](const std::string& option) {
       if (i + 1 >= args.size())
         throw InputError(option + " needs a value");
       return args[++i];
@@ -77,7 +78,7 @@ std::string timestamp()
 
 // Default: out/<command>-<timestamp>, with a suffix if that already exists so
 // that no earlier run is ever overwritten by accident.
-std::filesystem::path make_output_dir(const Arguments &args)
+std::filesystem::path make_output_dir(const Arguments& args)
 {
   std::filesystem::path dir;
   if (args.output_dir) {
@@ -95,10 +96,10 @@ std::filesystem::path make_output_dir(const Arguments &args)
   return dir;
 }
 
-void print_general_help(const std::vector<std::unique_ptr<Command>> &commands)
+void print_general_help(const std::vector<std::unique_ptr<Command>>& commands)
 {
   std::cout << usage << "\ncommands:\n";
-  for (const auto &command : commands)
+  for (const auto& command : commands)
     std::cout << "  " << command->name() << ": " << command->summary() << "\n";
   std::cout << "\nOptions:\n"
                "  --set \"a/b/key=value\"  override a parameter (repeatable; same validation as "
@@ -106,11 +107,11 @@ void print_general_help(const std::vector<std::unique_ptr<Command>> &commands)
                "  --output DIR           folder for every output (default out/<command>-<time>)\n"
                "  --json                 print a one-line JSON summary as the last line of stdout\n"
                "\nUnits are SI; angles are in degrees. Parameters of each command:\n";
-  for (const auto &command : commands)
+  for (const auto& command : commands)
     std::cout << "\n[" << command->name() << "]\n" << CaseParameters(*command).help();
 }
 
-int run(const std::vector<std::string> &argv)
+int run(const std::vector<std::string>& argv)
 {
   auto commands = make_commands();
   const Arguments args = parse_arguments(argv);
@@ -121,8 +122,8 @@ int run(const std::vector<std::string> &argv)
     }
     throw InputError(std::string("no command given\n") + usage);
   }
-  Command *command = nullptr;
-  for (auto &candidate : commands)
+  Command* command = nullptr;
+  for (auto& candidate : commands)
     if (candidate->name() == args.command)
       command = candidate.get();
   if (command == nullptr)
@@ -137,7 +138,7 @@ int run(const std::vector<std::string> &argv)
   }
   if (args.case_file)
     parameters.read_file(*args.case_file);
-  for (const auto &assignment : args.overrides)
+  for (const auto& assignment : args.overrides)
     parameters.apply_override(assignment);
   command->parse_parameters(parameters.handler());
 
@@ -154,14 +155,14 @@ int run(const std::vector<std::string> &argv)
 
 } // namespace
 
-int run_cli(int argc, char **argv)
+int run_cli(int argc, char** argv)
 {
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const InputError &error) {
+  } catch (const InputError& error) {
     std::cerr << "beltsim: bad input: " << error.what() << "\n";
     return exit_bad_input;
-  } catch (const std::exception &error) {
+  } catch (const std::exception& error) {
     std::cerr << "beltsim: error: " << error.what() << "\n";
     return exit_runtime_failure;
   }

@@ -5,6 +5,6 @@
 
 namespace beltsim::app {
 
-int run_cli(int argc, char **argv);
+int run_cli(int argc, char** argv);
 
 } // namespace beltsim::app

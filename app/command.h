@@ -4,10 +4,8 @@
 // validate them (before anything is written), and only then runs it.
 
 #include <deal.II/base/parameter_handler.h>
-
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 // deal.II's exported flags carry -std=c++17; beltsim_dealii_target() appends
@@ -16,25 +14,27 @@ static_assert(__cplusplus >= 202002L, "targets using deal.II must compile as C++
 
 namespace beltsim::app {
 
-struct RunContext {
+struct RunContext
+{
   std::filesystem::path output_dir; ///< everything the run writes goes here
 };
 
-class Command {
+class Command
+{
 public:
   virtual ~Command() = default;
 
   virtual std::string name() const = 0;
   virtual std::string summary() const = 0;
 
-  virtual void declare_parameters(dealii::ParameterHandler &prm) const = 0;
+  virtual void declare_parameters(dealii::ParameterHandler& prm) const = 0;
 
   /// Reads and validates the parameters; throws InputError on bad input.
-  virtual void parse_parameters(dealii::ParameterHandler &prm) = 0;
+  virtual void parse_parameters(dealii::ParameterHandler& prm) = 0;
 
   /// Runs the command, prints its human-readable report to stdout and returns
   /// the JSON summary (SI units, angles in degrees).
-  virtual nlohmann::json run(const RunContext &context) = 0;
+  virtual nlohmann::json run(const RunContext& context) = 0;
 };
 
 } // namespace beltsim::app

@@ -6,7 +6,8 @@
 
 namespace beltsim::app {
 
-class InputError : public std::runtime_error {
+class InputError : public std::runtime_error
+{
 public:
   using std::runtime_error::runtime_error;
 };

@@ -20,14 +20,14 @@ constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
 
 } // namespace
 
-void TheoryCommand::declare_parameters(dealii::ParameterHandler &prm) const
+void TheoryCommand::declare_parameters(dealii::ParameterHandler& prm) const
 {
   TroughParameters::declare(prm);
   MaterialParameters::declare(prm);
   PadParameters::declare(prm);
 }
 
-void TheoryCommand::parse_parameters(dealii::ParameterHandler &prm)
+void TheoryCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
   trough_.parse(prm);
   material_.parse(prm);
@@ -39,23 +39,22 @@ void TheoryCommand::parse_parameters(dealii::ParameterHandler &prm)
                                  material_.surcharge_angle, material_.bulk_density});
     active_ = wedge_->solve_closed_form(EarthPressureState::active);
     passive_ = wedge_->solve_closed_form(EarthPressureState::passive);
-  } catch (const std::invalid_argument &error) {
+  } catch (const std::invalid_argument& error) {
     // NoWedgeError is an invalid_argument too: both are bad input.
     throw InputError("trough/material: " + std::string(error.what()));
   }
 }
 
-nlohmann::json TheoryCommand::run(const RunContext &context)
+nlohmann::json TheoryCommand::run(const RunContext& context)
 {
   using namespace theory;
   const double L = trough_.loaded_wing_length;
-  const auto active_pad = pad_normal_load(active_.thrust, material_.wall_friction_angle,
-                                          pads_.length, L);
-  const auto passive_pad = pad_normal_load(passive_.thrust, material_.wall_friction_angle,
-                                           pads_.length, L);
+  const auto active_pad =
+      pad_normal_load(active_.thrust, material_.wall_friction_angle, pads_.length, L);
+  const auto passive_pad =
+      pad_normal_load(passive_.thrust, material_.wall_friction_angle, pads_.length, L);
   // The numerical extremisation cross-checks the closed form on every run.
-  const double numerical_active =
-      wedge_->solve_numerically(EarthPressureState::active).slip_angle;
+  const double numerical_active = wedge_->solve_numerically(EarthPressureState::active).slip_angle;
   const double numerical_passive =
       wedge_->solve_numerically(EarthPressureState::passive).slip_angle;
 
@@ -70,10 +69,9 @@ nlohmann::json TheoryCommand::run(const RunContext &context)
                 "  numerical slip angle     %10.4f   %10.4f\n",
                 material_.name.c_str(), trough_.wing_angle * degrees_per_radian, L,
                 active_.slip_angle * degrees_per_radian, passive_.slip_angle * degrees_per_radian,
-                active_.thrust, passive_.thrust, active_pad.normal_force,
-                passive_pad.normal_force, pads_.length, active_pad.normal_pressure,
-                passive_pad.normal_pressure, numerical_active * degrees_per_radian,
-                numerical_passive * degrees_per_radian);
+                active_.thrust, passive_.thrust, active_pad.normal_force, passive_pad.normal_force,
+                pads_.length, active_pad.normal_pressure, passive_pad.normal_pressure,
+                numerical_active * degrees_per_radian, numerical_passive * degrees_per_radian);
   std::cout << table;
 
   nlohmann::json summary = {
@@ -101,14 +99,13 @@ nlohmann::json TheoryCommand::run(const RunContext &context)
 
 // Thrust of every trial wedge against θ, the curve whose extremes are the
 // active and passive states; NaN where a trial wedge is not admissible.
-void TheoryCommand::write_trial_wedges(const RunContext &context) const
+void TheoryCommand::write_trial_wedges(const RunContext& context) const
 {
   using namespace theory;
   const auto thrust_or_nan = [&](EarthPressureState state, double theta) {
     const auto range = wedge_->admissible_slip_angles(state);
-    return theta > range.lower && theta < range.upper
-               ? wedge_->trial_thrust(state, theta)
-               : std::numeric_limits<double>::quiet_NaN();
+    return theta > range.lower && theta < range.upper ? wedge_->trial_thrust(state, theta)
+                                                      : std::numeric_limits<double>::quiet_NaN();
   };
   std::vector<double> theta_deg, active, passive;
   std::ostringstream csv;

@@ -12,19 +12,20 @@
 
 namespace beltsim::app {
 
-class TheoryCommand : public Command {
+class TheoryCommand : public Command
+{
 public:
   std::string name() const override { return "theory"; }
   std::string summary() const override
   {
     return "Krause-Hettler Coulomb wedge: active/passive slip angles, forces and pad pressures";
   }
-  void declare_parameters(dealii::ParameterHandler &prm) const override;
-  void parse_parameters(dealii::ParameterHandler &prm) override;
-  nlohmann::json run(const RunContext &context) override;
+  void declare_parameters(dealii::ParameterHandler& prm) const override;
+  void parse_parameters(dealii::ParameterHandler& prm) override;
+  nlohmann::json run(const RunContext& context) override;
 
 private:
-  void write_trial_wedges(const RunContext &context) const;
+  void write_trial_wedges(const RunContext& context) const;
 
   TroughParameters trough_{};
   MaterialParameters material_{};

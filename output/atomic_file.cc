@@ -6,13 +6,13 @@
 
 namespace beltsim::output {
 
-std::filesystem::path temporary_path_for(const std::filesystem::path &target)
+std::filesystem::path temporary_path_for(const std::filesystem::path& target)
 {
   auto name = target.filename().string() + ".tmp." + std::to_string(::getpid());
   return target.parent_path() / ("." + name);
 }
 
-void write_file_atomically(const std::filesystem::path &target, std::string_view content)
+void write_file_atomically(const std::filesystem::path& target, std::string_view content)
 {
   const auto temporary = temporary_path_for(target);
   {
@@ -27,7 +27,7 @@ void write_file_atomically(const std::filesystem::path &target, std::string_view
   commit_temporary(temporary, target);
 }
 
-void commit_temporary(const std::filesystem::path &temporary, const std::filesystem::path &target)
+void commit_temporary(const std::filesystem::path& temporary, const std::filesystem::path& target)
 {
   std::error_code error;
   std::filesystem::rename(temporary, target, error);

@@ -3,20 +3,19 @@
 #include "output/atomic_file.h"
 
 #include <hdf5.h>
-
 #include <stdexcept>
 #include <vector>
 
 namespace beltsim::output {
 namespace {
 
-void check(herr_t status, const std::string &what)
+void check(herr_t status, const std::string& what)
 {
   if (status < 0)
     throw std::runtime_error("HDF5: " + what);
 }
 
-void write_string_attribute(hid_t object, const std::string &name, const std::string &value)
+void write_string_attribute(hid_t object, const std::string& name, const std::string& value)
 {
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.size() + 1);
@@ -50,7 +49,7 @@ Hdf5File::~Hdf5File()
   }
 }
 
-void Hdf5File::ensure_groups(const std::string &path)
+void Hdf5File::ensure_groups(const std::string& path)
 {
   for (std::size_t slash = path.find('/', 1); slash != std::string::npos;
        slash = path.find('/', slash + 1)) {
@@ -64,14 +63,14 @@ void Hdf5File::ensure_groups(const std::string &path)
   }
 }
 
-void Hdf5File::write(const std::string &path, std::span<const double> values,
-                     const std::string &unit)
+void Hdf5File::write(const std::string& path, std::span<const double> values,
+                     const std::string& unit)
 {
   write(path, values, values.size(), 1, unit);
 }
 
-void Hdf5File::write(const std::string &path, std::span<const double> values, std::size_t rows,
-                     std::size_t columns, const std::string &unit)
+void Hdf5File::write(const std::string& path, std::span<const double> values, std::size_t rows,
+                     std::size_t columns, const std::string& unit)
 {
   if (rows * columns != values.size())
     throw std::invalid_argument("HDF5: " + path + " has " + std::to_string(values.size()) +
@@ -93,8 +92,8 @@ void Hdf5File::write(const std::string &path, std::span<const double> values, st
   check(status, "cannot write dataset " + path);
 }
 
-void Hdf5File::set_attribute(const std::string &path, const std::string &name,
-                             const std::string &value)
+void Hdf5File::set_attribute(const std::string& path, const std::string& name,
+                             const std::string& value)
 {
   const hid_t object = H5Oopen(file_, path.c_str(), H5P_DEFAULT);
   if (object < 0)

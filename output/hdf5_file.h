@@ -11,28 +11,29 @@
 
 namespace beltsim::output {
 
-class Hdf5File {
+class Hdf5File
+{
 public:
   explicit Hdf5File(std::filesystem::path target);
   ~Hdf5File(); ///< Discards the temporary file unless commit() was called.
-  Hdf5File(const Hdf5File &) = delete;
-  Hdf5File &operator=(const Hdf5File &) = delete;
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
 
   /// 1-D dataset at `path` ("a/b/name"; groups are created as needed).
-  void write(const std::string &path, std::span<const double> values, const std::string &unit);
+  void write(const std::string& path, std::span<const double> values, const std::string& unit);
 
   /// Row-major 2-D dataset of rows × columns.
-  void write(const std::string &path, std::span<const double> values, std::size_t rows,
-             std::size_t columns, const std::string &unit);
+  void write(const std::string& path, std::span<const double> values, std::size_t rows,
+             std::size_t columns, const std::string& unit);
 
   /// String attribute on the dataset or group at `path` ("/" for the file).
-  void set_attribute(const std::string &path, const std::string &name, const std::string &value);
+  void set_attribute(const std::string& path, const std::string& name, const std::string& value);
 
   /// Closes the file and renames it onto its target.
   void commit();
 
 private:
-  void ensure_groups(const std::string &path);
+  void ensure_groups(const std::string& path);
 
   std::filesystem::path target_;
   std::filesystem::path temporary_;

@@ -6,7 +6,7 @@
 namespace beltsim::output {
 namespace {
 
-std::string shell_quote(const std::string &s)
+std::string shell_quote(const std::string& s)
 {
   std::string quoted = "'";
   for (const char c : s)
@@ -16,13 +16,13 @@ std::string shell_quote(const std::string &s)
 
 } // namespace
 
-bool run_plot_script(const std::string &script, const std::vector<std::string> &arguments)
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments)
 {
   // Debian's interpreter, not whatever python3 comes first on PATH: the
   // plotting modules are Debian packages (python3-matplotlib, python3-h5py).
   std::string command = "MPLBACKEND=Agg /usr/bin/python3 " +
                         shell_quote(std::string(BELTSIM_PLOT_DIR) + "/" + script);
-  for (const auto &argument : arguments)
+  for (const auto& argument : arguments)
     command += " " + shell_quote(argument);
   command += " 1>&2";
   if (std::system(command.c_str()) != 0) {

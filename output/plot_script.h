@@ -11,6 +11,6 @@ namespace beltsim::output {
 
 /// Runs output/plots/<script> with `arguments`; returns false (and warns on
 /// stderr) if the plot could not be drawn.
-bool run_plot_script(const std::string &script, const std::vector<std::string> &arguments);
+bool run_plot_script(const std::string& script, const std::vector<std::string>& arguments);
 
 } // namespace beltsim::output

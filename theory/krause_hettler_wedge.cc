@@ -9,7 +9,10 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double degrees(double radians) { return radians * 180.0 / pi; }
+double degrees(double radians)
+{
+  return radians * 180.0 / pi;
+}
 
 // Friction acts against the wedge's motion: up the slip plane and up the wing
 // in the active state, reversed in the passive state.  Flipping the sign of
@@ -19,7 +22,7 @@ double friction_sign(EarthPressureState state)
   return state == EarthPressureState::active ? 1.0 : -1.0;
 }
 
-std::string describe(const WedgeMaterial &m, const WingGeometry &g)
+std::string describe(const WedgeMaterial& m, const WingGeometry& g)
 {
   std::ostringstream s;
   s << "wing angle " << degrees(g.wing_angle) << " deg, internal friction angle "
@@ -31,8 +34,8 @@ std::string describe(const WedgeMaterial &m, const WingGeometry &g)
 
 } // namespace
 
-KrauseHettlerWedge::KrauseHettlerWedge(const WingGeometry &geometry,
-                                       const WedgeMaterial &material, double gravity)
+KrauseHettlerWedge::KrauseHettlerWedge(const WingGeometry& geometry, const WedgeMaterial& material,
+                                       double gravity)
     : geometry_(geometry), material_(material), gravity_(gravity)
 {
   // β = 90° is a vertical retaining wall: Coulomb's classical case.
@@ -114,8 +117,10 @@ WedgeSolution KrauseHettlerWedge::solve_closed_form(EarthPressureState state) co
   const double B = s1 * std::sin(a1) - s2 * std::sin(a2);
   const double ratio = -std::sin(phi_w + lambda) / std::hypot(A, B);
   if (std::abs(ratio) > 1.0)
-    throw NoWedgeError("no " + to_string(state) + " wedge: the thrust has no stationary slip "
-                       "angle (" + describe(material_, geometry_) + ")");
+    throw NoWedgeError("no " + to_string(state) +
+                       " wedge: the thrust has no stationary slip "
+                       "angle (" +
+                       describe(material_, geometry_) + ")");
   const double psi = std::atan2(B, A);
   const double gamma = std::acos(ratio);
 
@@ -137,8 +142,10 @@ WedgeSolution KrauseHettlerWedge::solve_closed_form(EarthPressureState state) co
       }
     }
   if (!found)
-    throw NoWedgeError("no " + to_string(state) + " wedge: no stationary slip angle inside the "
-                       "admissible range (" + describe(material_, geometry_) + ")");
+    throw NoWedgeError("no " + to_string(state) +
+                       " wedge: no stationary slip angle inside the "
+                       "admissible range (" +
+                       describe(material_, geometry_) + ")");
   return make_solution(state, best_theta);
 }
 
@@ -194,13 +201,14 @@ WedgeSolution KrauseHettlerWedge::make_solution(EarthPressureState state, double
   const double reach = slip_length * std::cos(theta);
   if (reach > geometry_.half_width) {
     std::ostringstream s;
-    s << "no " << to_string(state) << " wedge on the belt: the critical slip plane (theta = "
-      << degrees(theta) << " deg) meets the free surface " << reach
+    s << "no " << to_string(state)
+      << " wedge on the belt: the critical slip plane (theta = " << degrees(theta)
+      << " deg) meets the free surface " << reach
       << " m from the idler junction, beyond the half width of " << geometry_.half_width << " m";
     throw NoWedgeError(s.str());
   }
-  const double weight = 0.5 * material_.bulk_density * gravity_ * L * slip_length *
-                        std::sin(beta + theta);
+  const double weight =
+      0.5 * material_.bulk_density * gravity_ * L * slip_length * std::sin(beta + theta);
   return {state, theta, trial_thrust(state, theta), weight, reach};
 }
 

@@ -12,7 +12,8 @@
 namespace beltsim::theory {
 
 /// Cross-section of one wing.  Angles in radians, lengths in metres.
-struct WingGeometry {
+struct WingGeometry
+{
   double wing_angle;         ///< β: inclination of the wing to the horizontal
   double loaded_wing_length; ///< L: wetted length of the wing from the junction
   double half_width;         ///< the slip plane must meet the free surface within
@@ -20,39 +21,48 @@ struct WingGeometry {
 };
 
 /// Bulk solid.  Angles in radians, density in kg/m³.
-struct WedgeMaterial {
+struct WedgeMaterial
+{
   double internal_friction_angle; ///< φ_i
   double wall_friction_angle;     ///< φ_w (bulk solid on belt)
   double surcharge_angle;         ///< λ
   double bulk_density;            ///< ρ_b
 };
 
-enum class EarthPressureState { active, passive };
+enum class EarthPressureState
+{
+  active,
+  passive
+};
 
 /// Thrown when no wedge exists for the given angles, or when the critical
 /// slip plane misses the free surface inside the half-width.
-class NoWedgeError : public std::invalid_argument {
+class NoWedgeError : public std::invalid_argument
+{
 public:
   using std::invalid_argument::invalid_argument;
 };
 
-struct WedgeSolution {
+struct WedgeSolution
+{
   EarthPressureState state;
-  double slip_angle;          ///< θ [rad] to the horizontal
-  double thrust;              ///< resultant wing reaction per metre of belt [N/m]
-  double weight;              ///< wedge weight per metre [N/m]
-  double surface_reach;       ///< horizontal distance junction → slip/free surface meeting point [m]
+  double slip_angle;    ///< θ [rad] to the horizontal
+  double thrust;        ///< resultant wing reaction per metre of belt [N/m]
+  double weight;        ///< wedge weight per metre [N/m]
+  double surface_reach; ///< horizontal distance junction → slip/free surface meeting point [m]
 };
 
 /// Open interval of slip angles over which a trial wedge is admissible.
-struct SlipAngleRange {
+struct SlipAngleRange
+{
   double lower;
   double upper;
 };
 
-class KrauseHettlerWedge {
+class KrauseHettlerWedge
+{
 public:
-  KrauseHettlerWedge(const WingGeometry &geometry, const WedgeMaterial &material,
+  KrauseHettlerWedge(const WingGeometry& geometry, const WedgeMaterial& material,
                      double gravity = 9.81);
 
   /// Thrust on the wing of the trial wedge with slip angle θ [N/m].
@@ -79,7 +89,8 @@ private:
 /// Normal load on a pressure pad as defined under the paper's Table 3:
 /// normal force = thrust × pad length × cos φ_w, and normal pressure =
 /// normal force / (pad length × loaded wing length).
-struct PadNormalLoad {
+struct PadNormalLoad
+{
   double normal_force;    ///< [N]
   double normal_pressure; ///< [Pa]
 };

@@ -5,7 +5,7 @@
 namespace beltsim::app {
 
 // Defaults: river sand of the reference paper (Tables 1 and 2).
-void MaterialParameters::declare(dealii::ParameterHandler &prm)
+void MaterialParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   prm.enter_subsection("material");
@@ -24,7 +24,7 @@ void MaterialParameters::declare(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void MaterialParameters::parse(dealii::ParameterHandler &prm)
+void MaterialParameters::parse(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("material");
   name = prm.get("name");

@@ -4,12 +4,12 @@
 // so one file under cases/materials/ serves every command.
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace beltsim::app {
 
-struct MaterialParameters {
+struct MaterialParameters
+{
   std::string name;
   double internal_friction_angle; ///< φ_i [rad]
   double wall_friction_angle;     ///< φ_w, bulk solid on belt [rad]
@@ -17,8 +17,8 @@ struct MaterialParameters {
   double bulk_density;            ///< [kg/m³]
   double solids_density;          ///< particle density [kg/m³]
 
-  static void declare(dealii::ParameterHandler &prm);
-  void parse(dealii::ParameterHandler &prm);
+  static void declare(dealii::ParameterHandler& prm);
+  void parse(dealii::ParameterHandler& prm);
 };
 
 } // namespace beltsim::app

@@ -4,7 +4,7 @@
 
 namespace beltsim::app {
 
-void PadParameters::declare(dealii::ParameterHandler &prm)
+void PadParameters::declare(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("pads");
   declare_quantity(prm, "length", "0.055", dealii::Patterns::Double(1e-3, 1), "m",
@@ -12,7 +12,7 @@ void PadParameters::declare(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void PadParameters::parse(dealii::ParameterHandler &prm)
+void PadParameters::parse(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("pads");
   length = prm.get_double("length");

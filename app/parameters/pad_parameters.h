@@ -5,11 +5,12 @@
 
 namespace beltsim::app {
 
-struct PadParameters {
+struct PadParameters
+{
   double length; ///< [m] edge length of a square pad
 
-  static void declare(dealii::ParameterHandler &prm);
-  void parse(dealii::ParameterHandler &prm);
+  static void declare(dealii::ParameterHandler& prm);
+  void parse(dealii::ParameterHandler& prm);
 };
 
 } // namespace beltsim::app

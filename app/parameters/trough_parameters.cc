@@ -4,7 +4,7 @@
 
 namespace beltsim::app {
 
-void TroughParameters::declare(dealii::ParameterHandler &prm)
+void TroughParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   prm.enter_subsection("trough");
@@ -19,7 +19,7 @@ void TroughParameters::declare(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void TroughParameters::parse(dealii::ParameterHandler &prm)
+void TroughParameters::parse(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("trough");
   wing_angle = get_angle(prm, "wing angle");

@@ -5,13 +5,14 @@
 
 namespace beltsim::app {
 
-struct TroughParameters {
+struct TroughParameters
+{
   double wing_angle;         ///< [rad] (input in degrees)
   double loaded_wing_length; ///< [m]
   double half_width;         ///< [m]
 
-  static void declare(dealii::ParameterHandler &prm);
-  void parse(dealii::ParameterHandler &prm);
+  static void declare(dealii::ParameterHandler& prm);
+  void parse(dealii::ParameterHandler& prm);
 };
 
 } // namespace beltsim::app

@@ -1,10 +1,9 @@
 // The CLI contract: commands, --set, --json, --output, exit codes and messages.
 #include "tests/app/run_beltsim.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 
 using beltsim::test::fresh_directory;
 using beltsim::test::run_beltsim;
@@ -17,19 +16,21 @@ const std::string cases = std::string(BELTSIM_SOURCE_DIR) + "/cases/";
 
 TEST(Cli, TheoryCasesReproduceTable1ThroughTheCli)
 {
-  struct Expected {
-    const char *file;
+  struct Expected
+  {
+    const char* file;
     double theta_a, theta_p; // Table 1 [deg]
   };
-  for (const auto &e : {Expected{"river_sand", 65, 42}, Expected{"gravel", 56, 38},
+  for (const auto& e : {Expected{"river_sand", 65, 42}, Expected{"gravel", 56, 38},
                         Expected{"magnetite", 70, 40}}) {
     const auto dir = fresh_directory(std::string("theory_") + e.file);
-    const auto run = run_beltsim("theory " + cases + "theory_" + e.file + ".prm --json --output " + dir);
+    const auto run =
+        run_beltsim("theory " + cases + "theory_" + e.file + ".prm --json --output " + dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto summary = run.summary();
     EXPECT_NEAR(summary["theta_a_deg"].get<double>(), e.theta_a, 1.0) << e.file;
     EXPECT_NEAR(summary["theta_p_deg"].get<double>(), e.theta_p, 1.0) << e.file;
-    for (const char *file : {"summary.json", "parameters.prm", "theory.h5", "trial_wedges.csv"})
+    for (const char* file : {"summary.json", "parameters.prm", "theory.h5", "trial_wedges.csv"})
       EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
 }
@@ -39,7 +40,7 @@ TEST(Cli, JsonSummaryIsTheLastLineAndCarriesTheContractKeys)
   const auto run = run_beltsim("theory --json --output " + fresh_directory("keys"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = run.summary();
-  for (const char *key :
+  for (const char* key :
        {"theta_a_deg", "theta_p_deg", "active_force_N_per_m", "passive_force_N_per_m",
         "active_normal_force_N", "passive_normal_force_N", "active_normal_pressure_Pa",
         "passive_normal_pressure_Pa"})
@@ -92,7 +93,8 @@ TEST(Cli, GeometryWithoutWedgeIsBadInputNotNaN)
   EXPECT_EQ(passive.exit_code, 2);
   EXPECT_NE(passive.err.find("no passive wedge"), std::string::npos) << passive.err;
 
-  const auto narrow = run_beltsim("theory " + cases + "theory_magnetite.prm --set "
+  const auto narrow = run_beltsim("theory " + cases +
+                                  "theory_magnetite.prm --set "
                                   "\"trough/half width=0.2\"");
   EXPECT_EQ(narrow.exit_code, 2);
   EXPECT_NE(narrow.err.find("half width"), std::string::npos) << narrow.err;
@@ -102,7 +104,8 @@ TEST(Cli, GeometryWithoutWedgeIsBadInputNotNaN)
 TEST(Cli, WrittenParameterFileReproducesTheRun)
 {
   const auto first_dir = fresh_directory("first");
-  const auto first = run_beltsim("theory " + cases + "theory_gravel.prm --json --output " + first_dir);
+  const auto first =
+      run_beltsim("theory " + cases + "theory_gravel.prm --json --output " + first_dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const auto again = run_beltsim("theory " + first_dir + "/parameters.prm --json --output " +
                                  fresh_directory("again"));
@@ -112,7 +115,7 @@ TEST(Cli, WrittenParameterFileReproducesTheRun)
 
 TEST(Cli, HelpListsParametersWithUnitsAndDefaults)
 {
-  for (const char *args : {"--help", "theory --help"}) {
+  for (const char* args : {"--help", "theory --help"}) {
     const auto help = run_beltsim(args);
     EXPECT_EQ(help.exit_code, 0);
     EXPECT_NE(help.out.find("material/bulk density = 1590"), std::string::npos) << args;

@@ -2,12 +2,12 @@
 // Runs the beltsim executable as a user would, capturing exit code and output.
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace beltsim::test {
 
-struct ProcessResult {
+struct ProcessResult
+{
   int exit_code;
   std::string out;
   std::string err;
@@ -16,9 +16,9 @@ struct ProcessResult {
 };
 
 /// `arguments` is appended to the binary's path as a shell command line.
-ProcessResult run_beltsim(const std::string &arguments);
+ProcessResult run_beltsim(const std::string& arguments);
 
 /// A fresh, empty folder under the test's working directory.
-std::string fresh_directory(const std::string &name);
+std::string fresh_directory(const std::string& name);
 
 } // namespace beltsim::test

@@ -2,9 +2,8 @@
 // against the reference paper's Tables 1 and 3.
 #include "theory/krause_hettler_wedge.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace beltsim::theory;
@@ -14,10 +13,11 @@ namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr double g = 9.81;
 
-struct PaperMaterial {
-  const char *name;
-  double phi_w, phi_i, lambda, bulk_density;   // Table 1; densities from cases/materials
-  double theta_p, theta_a;                     // Table 1 [deg]
+struct PaperMaterial
+{
+  const char* name;
+  double phi_w, phi_i, lambda, bulk_density; // Table 1; densities from cases/materials
+  double theta_p, theta_a;                   // Table 1 [deg]
   double active_force, active_normal, active_pressure_kPa;    // Table 3
   double passive_force, passive_normal, passive_pressure_kPa; // Table 3
 };
@@ -28,7 +28,7 @@ const PaperMaterial paper[] = {
     {"magnetite", 30, 57, 23, 2070, 40, 70, 139.9, 6.7, 0.9, 1544.2, 73.6, 10.3},
 };
 
-KrauseHettlerWedge rig_wedge(const PaperMaterial &m)
+KrauseHettlerWedge rig_wedge(const PaperMaterial& m)
 {
   return KrauseHettlerWedge({35 * deg, 0.13, 0.3},
                             {m.phi_i * deg, m.phi_w * deg, m.lambda * deg, m.bulk_density});
@@ -36,7 +36,7 @@ KrauseHettlerWedge rig_wedge(const PaperMaterial &m)
 
 // Table 3 prints rounded numbers, so compare within 2% of the printed value
 // plus half a unit of its last printed digit (`resolution`).
-void expect_matches_table(double computed, double printed, double resolution, const char *what)
+void expect_matches_table(double computed, double printed, double resolution, const char* what)
 {
   EXPECT_NEAR(computed, printed, 0.02 * printed + 0.5 * resolution) << what;
 }
@@ -50,12 +50,12 @@ TEST(KrauseHettlerWedge, VerticalSmoothWallGivesRankine)
   const double phi = 35 * deg, H = 2.0, rho = 1800;
   const KrauseHettlerWedge wedge({90 * deg, H, 100.0}, {phi, 0.0, 0.0, rho});
   const double weight_scale = 0.5 * rho * g * H * H;
-  for (const auto &solution : {wedge.solve_closed_form(EarthPressureState::active),
+  for (const auto& solution : {wedge.solve_closed_form(EarthPressureState::active),
                                wedge.solve_numerically(EarthPressureState::active)}) {
     EXPECT_NEAR(solution.slip_angle, 45 * deg + phi / 2, 1e-9);
     EXPECT_NEAR(solution.thrust / weight_scale, std::pow(std::tan(45 * deg - phi / 2), 2), 1e-9);
   }
-  for (const auto &solution : {wedge.solve_closed_form(EarthPressureState::passive),
+  for (const auto& solution : {wedge.solve_closed_form(EarthPressureState::passive),
                                wedge.solve_numerically(EarthPressureState::passive)}) {
     EXPECT_NEAR(solution.slip_angle, 45 * deg - phi / 2, 1e-9);
     EXPECT_NEAR(solution.thrust / weight_scale, std::pow(std::tan(45 * deg + phi / 2), 2), 1e-9);
@@ -74,15 +74,16 @@ TEST(KrauseHettlerWedge, VerticalRoughWallGivesCoulomb)
   const double weight_scale = 0.5 * rho * g * H * H;
   EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::active).thrust / weight_scale, k_active,
               1e-9);
-  EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::passive).thrust / weight_scale,
-              k_passive, 1e-9);
+  EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::passive).thrust / weight_scale, k_passive,
+              1e-9);
 }
 
 TEST(KrauseHettlerWedge, ReproducesTable1SlipAnglesWithinOneDegree)
 {
-  for (const auto &m : paper) {
+  for (const auto& m : paper) {
     const auto wedge = rig_wedge(m);
-    EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::active).slip_angle / deg, m.theta_a, 1.0)
+    EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::active).slip_angle / deg, m.theta_a,
+                1.0)
         << m.name;
     EXPECT_NEAR(wedge.solve_closed_form(EarthPressureState::passive).slip_angle / deg, m.theta_p,
                 1.0)
@@ -92,7 +93,7 @@ TEST(KrauseHettlerWedge, ReproducesTable1SlipAnglesWithinOneDegree)
 
 TEST(KrauseHettlerWedge, ReproducesTable3ForcesAndPressures)
 {
-  for (const auto &m : paper) {
+  for (const auto& m : paper) {
     SCOPED_TRACE(m.name);
     const auto wedge = rig_wedge(m);
     const auto active = wedge.solve_closed_form(EarthPressureState::active);
@@ -143,7 +144,7 @@ TEST(KrauseHettlerWedge, ClosedFormAgreesWithNumericalOverSweep)
                   << " phi_w=" << phi_w << " lambda=" << lambda;
               EXPECT_NEAR(closed.thrust, numerical.thrust, 1e-9 * closed.thrust);
               ++compared;
-            } catch (const NoWedgeError &) {
+            } catch (const NoWedgeError&) {
               // Both methods must agree that there is no wedge.
               EXPECT_THROW(wedge.solve_numerically(state), NoWedgeError);
               ++without_wedge;
@@ -170,7 +171,7 @@ TEST(KrauseHettlerWedge, RejectsGeometryWithoutWedge)
   EXPECT_THROW(make(60, 60, 40, 30, 0.3).solve_closed_form(EarthPressureState::passive),
                NoWedgeError);
   // Magnetite's passive slip plane reaches 0.286 m: beyond a 0.2 m half width.
-  const auto &mag = paper[2];
+  const auto& mag = paper[2];
   EXPECT_THROW(make(35, mag.phi_i, mag.phi_w, mag.lambda, 0.2)
                    .solve_closed_form(EarthPressureState::passive),
                NoWedgeError);
