@@ -8,6 +8,7 @@ beltsim_plain_library(beltsim_dem SOURCES
   materials/material_table.cc
   neighbour/linked_cells.cc
   neighbour/verlet_list.cc
+  particles/lattice_insertion.cc
   particles/particle_store.cc
   particles/size_distribution.cc
   sensors/contact_monitor.cc

@@ -8,6 +8,11 @@ set(dem_tests
   system/velocity_verlet
   system/particle_contacts
   system/dem_system
+  walls/triangle_mesh
+  walls/mesh_contact
+  walls/wall_kinematics
+  walls/wall_loads
+  sensors/pressure_pad
 )
 foreach(t ${dem_tests})
   string(REPLACE "/" "_" name "dem_${t}_test")
