@@ -7,7 +7,7 @@ add_library(beltsim_app STATIC
   parameters/pad_parameters.cc
   parameters/trough_parameters.cc
   theory_command.cc)
-target_link_libraries(beltsim_app beltsim_theory beltsim_output nlohmann_json::nlohmann_json)
+target_link_libraries(beltsim_app beltsim_theory beltsim_dem beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 
 add_executable(beltsim main.cc)
