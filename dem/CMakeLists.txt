@@ -1,5 +1,6 @@
 # dem: the particle engine.  Depends only on Eigen, the C++ standard library and OpenMP.
 beltsim_plain_library(beltsim_dem SOURCES
+  bench/box_benchmark.cc
   contact/contact_model.cc
   contact/hertz_mindlin.cc
   contact/linear_spring_dashpot.cc
@@ -19,6 +20,7 @@ beltsim_plain_library(beltsim_dem SOURCES
   system/dem_system.cc
   system/force_buffers.cc
   system/particle_contacts.cc
+  system/restart.cc
   system/time_step_check.cc
   system/velocity_verlet.cc
   system/wall_contacts.cc

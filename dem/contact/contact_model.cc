@@ -2,6 +2,7 @@
 
 #include "dem/contact/hertz_mindlin.h"
 #include "dem/contact/linear_spring_dashpot.h"
+#include "dem/contact/restitution.h"
 
 #include <stdexcept>
 
@@ -17,6 +18,17 @@ std::unique_ptr<ContactModel> make_contact_model(ContactModelKind kind)
   default:
     throw std::invalid_argument("unknown contact model");
   }
+}
+
+PairCoefficients interaction_coefficients(const PairProperties& p)
+{
+  PairCoefficients c;
+  c.beta = damping_ratio_from_restitution(p.restitution);
+  c.friction = p.friction;
+  c.rolling_friction = p.rolling_friction;
+  c.rolling_damping = p.rolling_damping;
+  c.cohesion = p.cohesion_energy_density;
+  return c;
 }
 
 } // namespace beltsim::dem

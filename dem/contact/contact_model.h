@@ -56,4 +56,8 @@ public:
 
 std::unique_ptr<ContactModel> make_contact_model(ContactModelKind kind);
 
+// The coefficients every model shares: damping ratio from the restitution, friction, rolling
+// resistance and cohesion.
+PairCoefficients interaction_coefficients(const PairProperties& p);
+
 } // namespace beltsim::dem

@@ -1,7 +1,5 @@
 #include "dem/contact/hertz_mindlin.h"
 
-#include "dem/contact/restitution.h"
-
 #include <numbers>
 
 namespace beltsim::dem {
@@ -9,16 +7,11 @@ namespace beltsim::dem {
 PairCoefficients HertzMindlin::coefficients(const Material& a, const Material& b,
                                             const PairProperties& p) const
 {
-  PairCoefficients c;
+  PairCoefficients c = interaction_coefficients(p);
   const double na = a.poisson_ratio, nb = b.poisson_ratio;
   c.youngs_eff = 1.0 / ((1.0 - na * na) / a.youngs_modulus + (1.0 - nb * nb) / b.youngs_modulus);
   c.shear_eff = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / a.youngs_modulus +
                        2.0 * (2.0 - nb) * (1.0 + nb) / b.youngs_modulus);
-  c.beta = damping_ratio_from_restitution(p.restitution);
-  c.friction = p.friction;
-  c.rolling_friction = p.rolling_friction;
-  c.rolling_damping = p.rolling_damping;
-  c.cohesion = p.cohesion_energy_density;
   return c;
 }
 

@@ -1,7 +1,5 @@
 #include "dem/contact/linear_spring_dashpot.h"
 
-#include "dem/contact/restitution.h"
-
 #include <numbers>
 
 namespace beltsim::dem {
@@ -9,14 +7,9 @@ namespace beltsim::dem {
 PairCoefficients LinearSpringDashpot::coefficients(const Material&, const Material&,
                                                    const PairProperties& p) const
 {
-  PairCoefficients c;
+  PairCoefficients c = interaction_coefficients(p);
   c.kn = p.normal_stiffness;
   c.kt = p.stiffness_ratio * p.normal_stiffness;
-  c.beta = damping_ratio_from_restitution(p.restitution);
-  c.friction = p.friction;
-  c.rolling_friction = p.rolling_friction;
-  c.rolling_damping = p.rolling_damping;
-  c.cohesion = p.cohesion_energy_density;
   return c;
 }
 

@@ -39,6 +39,14 @@ std::size_t ParticleStore::add(std::int64_t global_id, const Vec3& position, dou
   return n_owned_++;
 }
 
+void ParticleStore::resize(std::size_t n)
+{
+  n_owned_ = n;
+  clear_ghosts();
+  wall_contact_count.resize(n);
+  wall_contacts.resize(n * max_wall_contacts);
+}
+
 void ParticleStore::clear_ghosts()
 {
   const std::size_t n = n_owned_;
@@ -126,10 +134,7 @@ void ParticleStore::keep(const std::vector<char>& flag)
     if (!flag[i])
       order.push_back(i);
   permute(order);
-  n_owned_ = n;
-  clear_ghosts();
-  wall_contact_count.resize(n);
-  wall_contacts.resize(n * max_wall_contacts);
+  resize(n);
 }
 
 } // namespace beltsim::dem

@@ -37,6 +37,9 @@ public:
   std::size_t add(std::int64_t global_id, const Vec3& position, double radius, double density,
                   int material);
 
+  // Sets the number of owned particles (no ghosts), keeping the first ones; the fields of new
+  // ones are unset (restart reading fills them all).
+  void resize(std::size_t n_owned);
   // Removes all ghosts.
   void clear_ghosts();
   // Appends a ghost copy of owned particle `owner`, displaced by `shift`.

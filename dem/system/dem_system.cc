@@ -82,7 +82,8 @@ void DemSystem::step()
   integrate();
   record_sensors();
   ++steps_;
-  ++steps_since_sort_;
+  if (steps_since_sort_ >= 0)
+    ++steps_since_sort_;
 }
 
 void DemSystem::run(long n, std::ostream* progress, double progress_seconds)
@@ -153,7 +154,7 @@ void DemSystem::rebuild_neighbours()
     removed_ += lost;
   }
 
-  if (s_.sort_interval > 0 && (steps_since_sort_ >= s_.sort_interval || rebuilds_ == 0)) {
+  if (s_.sort_interval > 0 && (steps_since_sort_ < 0 || steps_since_sort_ >= s_.sort_interval)) {
     // Cell order: particles that interact sit close in memory.
     double r_max = 0.0;
     for (double r : p_.radius)

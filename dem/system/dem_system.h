@@ -101,7 +101,7 @@ private:
 
   double time_ = 0.0;
   long steps_ = 0;
-  long steps_since_sort_ = 0;
+  long steps_since_sort_ = -1; // < 0: sort at the first rebuild
   bool prepared_ = false;
   bool rebuild_requested_ = true;
   std::size_t removed_ = 0;

@@ -63,6 +63,7 @@ public:
   // Belt-like surface velocity (LIGGGHTS surface_vel): the mesh does not move, its surface does.
   void set_surface_velocity(const Vec3& v) { surface_velocity_ = v; }
   void set_kinematics(const WallMotionSettings& s) { kinematics_ = make_wall_kinematics(s); }
+  bool has_kinematics() const { return kinematics_ != nullptr; }
   // Places the mesh by its kinematics at time t (no-op without kinematics).
   void move_to(double t);
   // Deformable coupling: sets the current vertex positions and velocities (replaces kinematics).

@@ -8,11 +8,13 @@ set(dem_tests
   system/velocity_verlet
   system/particle_contacts
   system/dem_system
+  system/restart
   walls/triangle_mesh
   walls/mesh_contact
   walls/wall_kinematics
   walls/wall_loads
   sensors/pressure_pad
+  bench/box_benchmark
 )
 foreach(t ${dem_tests})
   string(REPLACE "/" "_" name "dem_${t}_test")
