@@ -12,14 +12,14 @@ namespace beltsim::dem {
 // particle or a wall (infinite radius and mass).
 struct ContactKinematics
 {
-  Vec3 n;                 // unit normal from the partner towards particle i
-  double overlap;         // > 0 in contact
-  double r_eff;           // R* = R_i R_j / (R_i + R_j), or R_i for a wall
-  double m_eff;           // m* likewise
-  Vec3 v_rel;             // velocity of i's surface at the contact point minus the partner's
-  Vec3 omega_rel;         // omega_i - omega_j
-  double inertia_eff;     // effective rolling inertia (EPSD damper)
-  double contact_radius2; // a^2 of the contact circle (SJKR cohesion)
+  Vec3 n;                       // unit normal from the partner towards particle i
+  double overlap;               // > 0 in contact
+  double r_eff;                 // R* = R_i R_j / (R_i + R_j), or R_i for a wall
+  double m_eff;                 // m* likewise
+  Vec3 v_rel;                   // velocity of i's surface at the contact point minus the partner's
+  Vec3 omega_rel;               // omega_i - omega_j
+  double inertia_eff = 0.0;     // effective rolling inertia (EPSD damper); set if rolling is on
+  double contact_radius2 = 0.0; // a^2 of the contact circle; set if the pair is cohesive
 };
 
 struct ContactResult

@@ -20,6 +20,8 @@ struct PairCoefficients
   double kn = 0.0;         // linear model
   double kt = 0.0;         // linear model
   double beta = 0.0;       // damping ratio (negative), see restitution.h
+  double damping_n = 0.0;  // Hertz: -2 sqrt(5/6) beta sqrt(2 E*)
+  double damping_t = 0.0;  // Hertz: -2 sqrt(5/6) beta sqrt(8 G*)
   double friction = 0.0;
   double rolling_friction = 0.0;
   double rolling_damping = 0.0;

@@ -12,6 +12,9 @@ PairCoefficients HertzMindlin::coefficients(const Material& a, const Material& b
   c.youngs_eff = 1.0 / ((1.0 - na * na) / a.youngs_modulus + (1.0 - nb * nb) / b.youngs_modulus);
   c.shear_eff = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / a.youngs_modulus +
                        2.0 * (2.0 - nb) * (1.0 + nb) / b.youngs_modulus);
+  const double two_sqrt_5_6 = 2.0 * std::sqrt(5.0 / 6.0);
+  c.damping_n = -two_sqrt_5_6 * c.beta * std::sqrt(2.0 * c.youngs_eff);
+  c.damping_t = -two_sqrt_5_6 * c.beta * std::sqrt(8.0 * c.shear_eff);
   return c;
 }
 

@@ -21,11 +21,11 @@ public:
                              double m_eff) const override
   {
     const double sqrt_rd = std::sqrt(r_eff * overlap);
-    const double sn = 2.0 * c.youngs_eff * sqrt_rd;
-    const double st = 8.0 * c.shear_eff * sqrt_rd;
-    constexpr double two_sqrt_5_6 = 1.8257418583505538; // 2 sqrt(5/6)
-    return {2.0 / 3.0 * sn, -two_sqrt_5_6 * c.beta * std::sqrt(sn * m_eff), st,
-            -two_sqrt_5_6 * c.beta * std::sqrt(st * m_eff)};
+    // gamma = -2 sqrt(5/6) beta sqrt(S m*) with S = 2E* sqrt(R* d) or 8G* sqrt(R* d): one
+    // shared root sqrt(sqrt(R* d) m*), the material roots precomputed.
+    const double root = std::sqrt(sqrt_rd * m_eff);
+    return {4.0 / 3.0 * c.youngs_eff * sqrt_rd, c.damping_n * root, 8.0 * c.shear_eff * sqrt_rd,
+            c.damping_t * root};
   }
   // U = 8/15 E* sqrt(R*) d^(5/2), the integral of 4/3 E* sqrt(R*) d^(3/2).
   double elastic_energy(const PairCoefficients& c, double overlap, double r_eff) const override

@@ -38,8 +38,8 @@ std::vector<VerletList::Entry> VerletList::touching_entries(const ParticleStore&
   std::vector<Entry> out;
   for (std::size_t i = 0; i < n_rows(); ++i)
     for (std::size_t k = offsets_[i]; k < offsets_[i + 1]; ++k)
-      if (history_[k].touching)
-        out.push_back({p.id[i], p.id[partner_[k]], history_[k]});
+      if (touching_[k])
+        out.push_back({p.id[i], p.id[partner_[k]], {tangential_[k], rolling_[k], true}});
   std::sort(out.begin(), out.end(), entry_less);
   return out;
 }
@@ -117,7 +117,9 @@ void VerletList::build(const ParticleStore& p, double skin)
     }
     partner_.insert(partner_.end(), part[t].begin(), part[t].end());
   }
-  history_.assign(partner_.size(), PairHistory{});
+  tangential_.assign(partner_.size(), Vec3::Zero());
+  rolling_.assign(partner_.size(), Vec3::Zero());
+  touching_.assign(partner_.size(), 0);
   apply_pending(p);
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(n_owned));
 }
@@ -135,11 +137,11 @@ void VerletList::apply_pending(const ParticleStore& p)
       auto it = std::lower_bound(pending_.begin(), pending_.end(), probe, entry_less);
       if (it == pending_.end() || key(it->a, it->b) != key(a, b))
         continue;
-      history_[k] = it->h;
-      if (it->a != a) { // listed the other way round: the history changes sign
-        history_[k].tangential = -history_[k].tangential;
-        history_[k].rolling = -history_[k].rolling;
-      }
+      // Listed the other way round, the history changes sign.
+      const double sign = it->a == a ? 1.0 : -1.0;
+      tangential_[k] = sign * it->h.tangential;
+      rolling_[k] = sign * it->h.rolling;
+      touching_[k] = it->h.touching;
     }
   pending_.clear();
 }

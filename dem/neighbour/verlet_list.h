@@ -39,8 +39,18 @@ public:
   std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
   std::size_t partner(std::size_t k) const { return partner_[k]; }
-  PairHistory& history(std::size_t k) { return history_[k]; }
-  const PairHistory& history(std::size_t k) const { return history_[k]; }
+  // Pair history, stored as separate arrays so the force loop streams only what it uses.
+  Vec3& tangential(std::size_t k) { return tangential_[k]; }
+  Vec3& rolling(std::size_t k) { return rolling_[k]; }
+  bool touching(std::size_t k) const { return touching_[k] != 0; }
+  void set_touching(std::size_t k, bool t) { touching_[k] = t; }
+  // Forgets the history of pair k (its contact ended).
+  void clear(std::size_t k)
+  {
+    tangential_[k].setZero();
+    rolling_[k].setZero();
+    touching_[k] = 0;
+  }
   const LinkedCells& cells() const { return cells_; }
   double skin() const { return skin_; }
 
@@ -65,7 +75,8 @@ private:
   LinkedCells cells_;
   std::vector<std::size_t> offsets_;
   std::vector<std::size_t> partner_;
-  std::vector<PairHistory> history_;
+  std::vector<Vec3> tangential_, rolling_;
+  std::vector<unsigned char> touching_;
   std::vector<Vec3> x_at_build_;
   // Sorted by (min id, max id); filled from the old list just before a rebuild.
   std::vector<Entry> pending_;

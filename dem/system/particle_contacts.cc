@@ -31,38 +31,41 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
       const double ri = p.radius[i];
       for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
         const std::size_t j = list.partner(k);
-        PairHistory& h = list.history(k);
         const Vec3 d = xi - p.x[j];
         const double rsum = ri + p.radius[j];
         const double dist2 = d.squaredNorm();
         if (dist2 >= rsum * rsum) {
-          if (h.touching)
-            h = PairHistory{};
+          if (list.touching(k))
+            list.clear(k);
           continue;
         }
-        h.touching = true;
+        list.set_touching(k, true);
         ++touching;
         const double rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
         const double dist = std::sqrt(dist2);
-        const Vec3 n = d / dist;
+        const Vec3 n = d * (1.0 / dist);
         const double overlap = rsum - dist;
         const double lever_i = ri - 0.5 * overlap, lever_j = rj - 0.5 * overlap;
+        const PairCoefficients& c = law.coefficients(p.material[i], p.material[j]);
         ContactKinematics kin;
         kin.n = n;
         kin.overlap = overlap;
         kin.r_eff = ri * rj / rsum;
         kin.m_eff = mi * mj / (mi + mj);
         kin.v_rel = p.v[i] - p.v[j] - (lever_i * p.omega[i] + lever_j * p.omega[j]).cross(n);
-        kin.omega_rel = p.omega[i] - p.omega[j];
-        // Ai et al. (2011): I_r^-1 = (I_i + m_i r_i^2)^-1 + (I_j + m_j r_j^2)^-1.
-        const double ii = p.inertia[i] + mi * ri * ri, ij = p.inertia[j] + mj * rj * rj;
-        kin.inertia_eff = ii * ij / (ii + ij);
-        // Radius of the intersection circle of two spheres.
-        const double q = dist2 - rj * rj + ri * ri;
-        kin.contact_radius2 = std::max(0.0, ri * ri - q * q / (4.0 * dist2));
+        if (law.rolling) {
+          kin.omega_rel = p.omega[i] - p.omega[j];
+          // Ai et al. (2011): I_r^-1 = (I_i + m_i r_i^2)^-1 + (I_j + m_j r_j^2)^-1.
+          const double ii = p.inertia[i] + mi * ri * ri, ij = p.inertia[j] + mj * rj * rj;
+          kin.inertia_eff = ii * ij / (ii + ij);
+        }
+        if (c.cohesion != 0.0) {
+          // Radius of the intersection circle of two spheres.
+          const double q = dist2 - rj * rj + ri * ri;
+          kin.contact_radius2 = std::max(0.0, ri * ri - q * q / (4.0 * dist2));
+        }
         const ContactResult r =
-            contact_force(model, law.rolling, law.coefficients(p.material[i], p.material[j]), kin,
-                          h.tangential, h.rolling, dt);
+            contact_force(model, law.rolling, c, kin, list.tangential(k), list.rolling(k), dt);
         const Vec3 nxt = n.cross(r.tangential);
         f[i] += r.force;
         f[j] -= r.force;

@@ -36,11 +36,6 @@ std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& 
   std::size_t total = 0;
 #pragma omp parallel for schedule(static) reduction(+ : total) num_threads(threads_for(n))
   for (std::size_t i = 0; i < n; ++i) {
-    std::array<WallContactHistory, max_contacts> old;
-    std::array<bool, max_contacts> taken{};
-    const int n_old = p.wall_contact_count[i];
-    for (int s = 0; s < n_old; ++s)
-      old[s] = p.wall_contacts[i * max_contacts + s];
     WallContactRecord* rec = &records[i * max_contacts];
     int count = 0;
     const Vec3 c = p.x[i];
@@ -70,6 +65,13 @@ std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& 
       }
     }
 
+    const int n_old = p.wall_contact_count[i];
+    if (count == 0 && n_old == 0)
+      continue; // the common case in a bulk: no wall near
+    std::array<WallContactHistory, max_contacts> old;
+    std::array<bool, max_contacts> taken{};
+    for (int s = 0; s < n_old; ++s)
+      old[s] = p.wall_contacts[i * max_contacts + s];
     for (int s = 0; s < count; ++s) {
       WallContactRecord& w = rec[s];
       WallContactHistory h;
@@ -89,7 +91,7 @@ std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& 
       kin.v_rel = p.v[i] - lever * p.omega[i].cross(w.normal) - wall_velocity[s];
       kin.omega_rel = p.omega[i];
       kin.inertia_eff = p.inertia[i] + p.mass[i] * r * r;
-      kin.contact_radius2 = r * r - lever * lever;
+      kin.contact_radius2 = r * r - lever * lever; // cheap enough to set always
       const ContactResult res =
           contact_force(model, law.rolling, law.coefficients(p.material[i], walls.material(w.wall)),
                         kin, h.tangential, h.rolling, dt);
