@@ -1,5 +1,6 @@
 # The CLI: .prm handling (deal.II ParameterHandler) and one file per command.
 add_library(beltsim_app STATIC
+  bench_command.cc
   case_parameters.cc
   cli.cc
   command_registry.cc
