@@ -30,6 +30,7 @@ add_subdirectory(output)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)
+add_subdirectory(rig)
 add_subdirectory(app)
 
 enable_testing()

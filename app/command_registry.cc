@@ -1,6 +1,7 @@
 #include "app/command_registry.h"
 
 #include "app/bench_command.h"
+#include "app/rig_command.h"
 #include "app/theory_command.h"
 
 namespace beltsim::app {
@@ -10,6 +11,7 @@ std::vector<std::unique_ptr<Command>> make_commands()
 {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(std::make_unique<TheoryCommand>());
+  commands.push_back(std::make_unique<RigCommand>());
   commands.push_back(std::make_unique<BenchCommand>());
   return commands;
 }

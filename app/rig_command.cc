@@ -1,0 +1,215 @@
+#include "app/rig_command.h"
+
+#include "app/input_error.h"
+#include "dem/system/restart.h"
+#include "output/atomic_file.h"
+#include "output/hdf5_file.h"
+#include "output/plot_script.h"
+#include "rig/interrupt.h"
+#include "theory/krause_hettler_wedge.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+namespace beltsim::app {
+namespace {
+
+// "left bottom" -> "left_bottom": HDF5 and JSON keys without spaces.
+std::string key(std::string name)
+{
+  for (char& c : name)
+    if (c == ' ')
+      c = '_';
+  return name;
+}
+
+} // namespace
+
+void RigCommand::declare_parameters(dealii::ParameterHandler& prm) const
+{
+  TroughParameters::declare(prm);
+  MaterialParameters::declare(prm);
+  PadParameters::declare(prm);
+  RigParameters::declare(prm);
+  DemParameters::declare(prm);
+}
+
+void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
+{
+  trough_.parse(prm);
+  material_.parse(prm);
+  pads_.parse(prm);
+  dem_.parse(prm);
+  rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
+             pads_.length);
+  rig_.settings.fill.seed = dem_.seed;
+  // The wedge of the same material on the same side, as `beltsim theory` computes it.
+  using namespace theory;
+  try {
+    const KrauseHettlerWedge wedge(
+        {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
+        {material_.internal_friction_angle, material_.wall_friction_angle,
+         material_.surcharge_angle, material_.bulk_density});
+    const auto pressure = [&](EarthPressureState state) {
+      return pad_normal_load(wedge.solve_closed_form(state).thrust, material_.wall_friction_angle,
+                             pads_.length, trough_.loaded_wing_length)
+          .normal_pressure;
+    };
+    kh_active_pressure_ = pressure(EarthPressureState::active);
+    kh_passive_pressure_ = pressure(EarthPressureState::passive);
+  } catch (const std::invalid_argument& error) {
+    throw InputError("trough/material: " + std::string(error.what()));
+  }
+}
+
+nlohmann::json RigCommand::run(const RunContext& context)
+{
+  const int threads = dem_.apply_threads();
+  const auto sizes = dem::make_size_distribution(material_.size_distribution);
+  const dem::MaterialTable materials =
+      rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
+                              material_.belt_pair(), material_.end_wall_pair());
+  rig::InterruptGuard interrupt;
+  rig::RigSimulation sim(rig_.settings, dem_.settings, materials, *sizes, rig_.make_motion(),
+                         &std::cerr);
+  std::cerr << "rig: " << material_.name << ", " << threads << " threads\n";
+  const bool filled = sim.fill();
+  std::cerr << "rig: " << sim.dem().check_time_step().message << "\n";
+  const rig::FillReport& fill = sim.fill_report();
+  std::cerr << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
+            << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
+            << " kg, bulk density " << fill.bulk_density << " kg/m^3, " << sim.fill_seconds()
+            << " s\n";
+  const bool finished = filled && sim.oscillate();
+  if (!finished) {
+    std::cerr << "rig: interrupted; writing what was measured and restart.bin\n";
+    std::ostringstream state(std::ios::binary);
+    dem::write_restart(sim.dem(), state);
+    output::write_file_atomically(context.output_dir / "restart.bin", state.str());
+  }
+  if (!filled)
+    throw std::runtime_error("rig: interrupted while filling; restart.bin holds the state");
+
+  const rig::RigResults results = rig::analyse_rig(sim);
+  const rig::ProfileSummary& open = results.profile.open_summary;
+  const rig::ProfileSummary& closed = results.profile.closed_summary;
+  const double cycle_seconds = sim.oscillation_seconds() /
+                               (sim.dem().time() - sim.oscillation_start()) /
+                               sim.motion().frequency();
+
+  nlohmann::json pads = nlohmann::json::object();
+  for (const rig::PadResult& p : results.pads)
+    pads[key(p.name)] = {{"open_mean_Pa", p.open_mean},
+                         {"closed_mean_Pa", p.closed_mean},
+                         {"dominant_frequency_Hz", p.dominant_frequency}};
+  nlohmann::json summary = {
+      {"material", material_.name},
+      {"interrupted", !finished},
+      {"particles", fill.particles},
+      {"fill_mass_kg", fill.mass},
+      {"bulk_density", fill.bulk_density},
+      {"particles_generated", fill.generated},
+      {"particles_spilled", fill.lost},
+      {"cycles_used", results.cycles_used},
+      {"open_max_pressure_Pa", open.max_pressure},
+      {"closed_max_pressure_Pa", closed.max_pressure},
+      {"open_mean_pressure_Pa", open.mean_pressure},
+      {"closed_mean_pressure_Pa", closed.mean_pressure},
+      {"open_peak_distance_m", open.peak_distance},
+      {"closed_peak_distance_m", closed.peak_distance},
+      {"closed_peak_fraction", closed.peak_fraction},
+      {"kh_active_pressure_Pa", kh_active_pressure_},
+      {"kh_passive_pressure_Pa", kh_passive_pressure_},
+      {"profile_distance_m", results.profile.distance},
+      {"open_profile_Pa", results.profile.open},
+      {"closed_profile_Pa", results.profile.closed},
+      {"pads", pads},
+      {"threads", threads},
+      {"fill_seconds", sim.fill_seconds()},
+      {"seconds_per_cycle", cycle_seconds},
+  };
+
+  char line[160];
+  std::printf("Rig: %s, %zu particles, bulk density %.0f kg/m^3, %d cycles averaged\n",
+              material_.name.c_str(), fill.particles, fill.bulk_density, results.cycles_used);
+  std::printf("  %-14s %12s %12s\n", "pad", "open [Pa]", "closed [Pa]");
+  for (const rig::PadResult& p : results.pads) {
+    std::snprintf(line, sizeof line, "  %-14s %12.0f %12.0f\n", p.name.c_str(), p.open_mean,
+                  p.closed_mean);
+    std::fputs(line, stdout);
+  }
+  std::printf("  %-14s %12.0f %12.0f   (Krause-Hettler active / passive)\n", "KH wedge",
+              kh_active_pressure_, kh_passive_pressure_);
+  std::printf("  profile mean   %12.0f %12.0f\n  profile max    %12.0f %12.0f\n",
+              open.mean_pressure, closed.mean_pressure, open.max_pressure, closed.max_pressure);
+  std::printf("  closed peak at %.3f m from the junction (%.0f %% of the loaded side)\n",
+              closed.peak_distance, 100.0 * closed.peak_fraction);
+  std::printf("  distance [m]  open [Pa]  closed [Pa]\n");
+  for (std::size_t b = 0; b < results.profile.distance.size(); ++b)
+    if (results.profile.distance[b] < trough_.loaded_wing_length)
+      std::printf("  %10.3f %10.0f %12.0f\n", results.profile.distance[b], results.profile.open[b],
+                  results.profile.closed[b]);
+  std::fflush(stdout);
+
+  write_outputs(context, sim, results, summary);
+  return summary;
+}
+
+void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulation& sim,
+                               const rig::RigResults& results, const nlohmann::json& summary) const
+{
+  const auto& dir = context.output_dir;
+  // Pad pressure time series: CSV and HDF5.
+  std::ostringstream csv;
+  csv << "time_s";
+  for (const rig::PadResult& p : results.pads)
+    csv << "," << key(p.name) << "_Pa";
+  csv << "\n";
+  const std::size_t n = results.pads.empty() ? 0 : results.pads.back().time.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    csv << results.pads.front().time[i];
+    for (const rig::PadResult& p : results.pads)
+      csv << "," << p.pressure[i];
+    csv << "\n";
+  }
+  output::write_file_atomically(dir / "pads.csv", csv.str());
+
+  output::Hdf5File h5(dir / "rig.h5");
+  for (const rig::PadResult& p : results.pads) {
+    const std::string g = "/pads/" + key(p.name);
+    h5.write(g + "/time", p.time, "s");
+    h5.write(g + "/pressure", p.pressure, "Pa");
+    h5.write(g + "/phase", p.trace.phase, "cycle");
+    h5.write(g + "/phase_mean", p.trace.mean, "Pa");
+    h5.write(g + "/phase_min", p.trace.min, "Pa");
+    h5.write(g + "/phase_max", p.trace.max, "Pa");
+  }
+  const rig::ProfileResult& pr = results.profile;
+  h5.write("/profile/distance", pr.distance, "m");
+  h5.write("/profile/open", pr.open, "Pa");
+  h5.write("/profile/closed", pr.closed, "Pa");
+  h5.write("/profile/left_open", pr.left_open, "Pa");
+  h5.write("/profile/left_closed", pr.left_closed, "Pa");
+  h5.write("/profile/right_open", pr.right_open, "Pa");
+  h5.write("/profile/right_closed", pr.right_closed, "Pa");
+  // The side angle over one cycle, to read the phase convention off the plots.
+  std::vector<double> phase, angle;
+  for (int k = 0; k <= 100; ++k) {
+    phase.push_back(k / 100.0);
+    angle.push_back(sim.motion().angle(k / 100.0 / sim.motion().frequency()) * 180.0 /
+                    std::numbers::pi);
+  }
+  h5.write("/motion/phase", phase, "cycle");
+  h5.write("/motion/side_angle", angle, "deg");
+  h5.set_attribute("/", "material", material_.name);
+  h5.commit();
+
+  output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  output::run_plot_script(
+      "plot_rig.py", {(dir / "rig.h5").string(), (dir / "summary.json").string(), dir.string()});
+}
+
+} // namespace beltsim::app

@@ -1,0 +1,63 @@
+#include "rig/rig_fill.h"
+
+#include "dem/particles/lattice_insertion.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace beltsim::rig {
+
+FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDistribution& sizes,
+                    int material, const FillSettings& s, const Stepper& advance)
+{
+  if (!(s.overfill >= 1.0) || !(s.settle_time >= 0.0) || !(s.resettle_time >= 0.0))
+    throw std::invalid_argument("fill: overfill must be >= 1 and settling times >= 0");
+  FillReport report;
+  const double dt = dem.settings().time_step;
+  auto& p = dem.particles();
+  const std::size_t removed_before = dem.removed_particles();
+  // What the rig holds now; an interrupted fill reports it too.
+  const auto finish = [&] {
+    report.lost = dem.removed_particles() - removed_before - report.removed_by_shaping;
+    report.particles = p.n_owned();
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      report.mass += p.mass[i];
+    report.bulk_density = report.mass / (g.fill_area() * g.length);
+    report.kinetic_energy = dem.kinetic_energy();
+    return report;
+  };
+
+  // 1. Generate particles in the cross-section.
+  std::mt19937_64 rng(s.seed);
+  const double y_top = 0.5 * g.base_width + g.side_length * std::cos(g.mean_side_angle);
+  const double z_top = s.overfill * g.fill_surface_height(0.0) + sizes.max_diameter();
+  const auto inside = [&](const dem::Vec3& x, double r) {
+    return g.inside_trough(x.y(), x.z(), r) &&
+           x.z() <= s.overfill * g.fill_surface_height(x.y()) + r;
+  };
+  for (const auto& p : dem::lattice_insertion({0.0, -y_top, 0.0}, {g.length, y_top, z_top}, sizes,
+                                              std::numeric_limits<std::size_t>::max(), rng, inside))
+    dem.add_particle(p.x, p.radius, material);
+  report.generated = p.n_owned();
+
+  // 2. Settle at β₀.
+  if (!advance(std::lround(s.settle_time / dt)))
+    return finish();
+
+  // 3. Remove the particles whose centre lies above the target surface: they are moved far
+  //    below the domain, so the DEM's own removal drops them with their contact history.
+  for (std::size_t i = 0; i < p.n_owned(); ++i)
+    if (p.x[i].z() > g.fill_surface_height(p.x[i].y())) {
+      p.x[i].z() = dem.settings().domain_lower.z() - 1.0;
+      ++report.removed_by_shaping;
+    }
+  dem.request_rebuild();
+
+  // 4. Settle again.
+  advance(std::lround(s.resettle_time / dt));
+  return finish();
+}
+
+} // namespace beltsim::rig

@@ -1,0 +1,42 @@
+#pragma once
+// Filling the rig as the paper did (Section 3): pour, settle with the sides at β₀, shape the
+// surface to the surcharge angle with the material edge L up each side, settle again.
+
+#include "dem/particles/size_distribution.h"
+#include "dem/system/dem_system.h"
+#include "rig/rig_geometry.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace beltsim::rig {
+
+struct FillSettings
+{
+  // Particles are generated on a lattice below `overfill` times the target surface height, so
+  // that the settled bed (denser than the lattice) still reaches the target surface everywhere.
+  double overfill = 1.5;
+  double settle_time = 0.5;   // [s] first settling
+  double resettle_time = 0.3; // [s] settling after shaping
+  std::uint64_t seed = 1;
+};
+
+struct FillReport
+{
+  std::size_t generated = 0;
+  std::size_t removed_by_shaping = 0; // centres above the target surface
+  std::size_t lost = 0;               // left the domain while settling (spilled)
+  std::size_t particles = 0;
+  double mass = 0.0;           // [kg]
+  double bulk_density = 0.0;   // mass / (fill cross-section area × rig length) [kg/m³]
+  double kinetic_energy = 0.0; // at the end of the second settling [J]
+};
+
+// Advances the DEM by a number of steps; returns false if the run was interrupted.
+using Stepper = std::function<bool(long steps)>;
+
+// Fills an empty rig.  `material` is the particles' material id.
+FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDistribution& sizes,
+                    int material, const FillSettings& s, const Stepper& advance);
+
+} // namespace beltsim::rig

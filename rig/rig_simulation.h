@@ -1,0 +1,113 @@
+#pragma once
+// The paper's rig as one DEM scene: the walls, the fill, the side motion and the sensors
+// (pressure pads and load profiles on both sides).  Materials are numbered by RigMaterial.
+
+#include "dem/sensors/load_profile.h"
+#include "dem/sensors/pressure_pad.h"
+#include "dem/system/dem_system.h"
+#include "rig/phase_average.h"
+#include "rig/progress.h"
+#include "rig/rig_fill.h"
+#include "rig/rig_geometry.h"
+#include "rig/side_motion.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace beltsim::rig {
+
+// Material ids of the rig's MaterialTable.
+enum RigMaterial : int
+{
+  particle_material = 0,
+  belt_material = 1, // base and sides
+  end_wall_material = 2
+};
+
+// A table with the particles' solid for all three and the given pair properties of the
+// particles with each other, with the belt and with the end walls.
+dem::MaterialTable rig_material_table(const dem::Material& particles,
+                                      const dem::PairProperties& particle_pair,
+                                      const dem::PairProperties& belt_pair,
+                                      const dem::PairProperties& end_wall_pair);
+
+// Pads on each side (the paper's Fig. 5): squares centred along the rig, their lower edge this
+// far up the side from the junction.
+struct PadLayout
+{
+  double size = 0.055;           // [m]
+  double bottom_start = 0.005;   // [m]
+  double top_start = 0.065;      // [m]
+  double sample_interval = 1e-3; // [s]
+};
+
+struct MeasurementSettings
+{
+  int cycles = 10;            // oscillation cycles
+  int discarded_cycles = 1;   // not averaged (the fill adjusts to the motion)
+  double bin_width = 0.01;    // load profile bins along the side [m]
+  double closed_phase = 0.25; // steepest sides
+  double open_phase = 0.75;   // flattest sides
+  double phase_half_width = 0.05;
+};
+
+struct RigSettings
+{
+  RigGeometry geometry;
+  FillSettings fill;
+  PadLayout pads;
+  MeasurementSettings measurement;
+};
+
+struct RigPad
+{
+  std::string name; // "left bottom", ...
+  Side side;
+  double start; // lower edge from the junction [m]
+  const dem::PressurePad* sensor;
+};
+
+class RigSimulation
+{
+public:
+  RigSimulation(const RigSettings& s, const dem::DemSettings& dem,
+                const dem::MaterialTable& materials, const dem::SizeDistribution& sizes,
+                std::unique_ptr<SideAngle> motion, std::ostream* progress);
+
+  // Both return false if interrupted.
+  bool fill();
+  bool oscillate();
+
+  const FillReport& fill_report() const { return fill_; }
+  const std::vector<RigPad>& pads() const { return pads_; }
+  // Load profile of a side; window 0 is the closed state, window 1 the open one.
+  const dem::LoadProfile* profile(Side s) const { return profiles_[static_cast<int>(s)]; }
+  // The cycle phase of the oscillation, with the discarded cycles.
+  CycleClock clock() const;
+  const SideAngle& motion() const { return *motion_; }
+  dem::DemSystem& dem() { return dem_; }
+  double oscillation_start() const { return t_start_; }
+  double fill_seconds() const { return fill_seconds_; }
+  double oscillation_seconds() const { return oscillation_seconds_; }
+  const RigSettings& settings() const { return s_; }
+
+private:
+  bool advance(long steps);
+  void add_sensors();
+
+  RigSettings s_;
+  dem::DemSystem dem_;
+  const dem::SizeDistribution& sizes_;
+  std::unique_ptr<SideAngle> motion_;
+  std::vector<std::unique_ptr<SideKinematics>> sides_;
+  std::array<int, 2> side_walls_{};
+  Progress progress_;
+  FillReport fill_;
+  std::vector<RigPad> pads_;
+  std::array<const dem::LoadProfile*, 2> profiles_{};
+  double t_start_ = 0.0;
+  double fill_seconds_ = 0.0, oscillation_seconds_ = 0.0;
+};
+
+} // namespace beltsim::rig

@@ -1,0 +1,100 @@
+#include "rig/rig_geometry.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+namespace beltsim::rig {
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+RigGeometry paper_rig()
+{
+  RigGeometry g;
+  g.mean_side_angle = 35.0 * deg;
+  g.surcharge_angle = 15.0 * deg;
+  return g;
+}
+
+TEST(RigGeometry, SidesRiseFromTheJunctionsAtTheMeanAngle)
+{
+  const RigGeometry g = paper_rig();
+  for (Side s : both_sides) {
+    const dem::Vec3 top = g.point_on_side(s, g.side_length, 0.0);
+    EXPECT_NEAR(std::abs(top.y()), 0.11 + 0.19 * std::cos(35.0 * deg), 1e-15);
+    EXPECT_NEAR(top.z(), 0.19 * std::sin(35.0 * deg), 1e-15);
+    EXPECT_NEAR(g.inward_normal(s, g.mean_side_angle).dot(g.up_side(s, g.mean_side_angle)), 0.0,
+                1e-15);
+    // The inward normal points towards the centre line.
+    EXPECT_LT(g.inward_normal(s, g.mean_side_angle).y() * side_sign(s), 0.0);
+  }
+}
+
+TEST(RigGeometry, FillSurfaceMeetsTheSidesAtTheMaterialEdge)
+{
+  const RigGeometry g = paper_rig();
+  const dem::Vec3 edge = g.point_on_side(Side::right, g.loaded_side_length, 0.0);
+  EXPECT_NEAR(g.fill_surface_height(edge.y()), edge.z(), 1e-15);
+  EXPECT_NEAR(g.fill_surface_height(0.0) - edge.z(), edge.y() * std::tan(15.0 * deg), 1e-15);
+  EXPECT_DOUBLE_EQ(g.fill_surface_height(-0.05), g.fill_surface_height(0.05));
+}
+
+TEST(RigGeometry, FillAreaMatchesAnIndependentQuadrature)
+{
+  const RigGeometry g = paper_rig();
+  // Integrate the depth between the trough bottom and the fill surface across y.
+  const double y_edge = 0.11 + 0.13 * std::cos(35.0 * deg);
+  const int n = 200000;
+  double area = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double y = -y_edge + (i + 0.5) * 2.0 * y_edge / n;
+    const double bottom = std::abs(y) <= 0.11 ? 0.0 : (std::abs(y) - 0.11) * std::tan(35.0 * deg);
+    area += (g.fill_surface_height(y) - bottom) * 2.0 * y_edge / n;
+  }
+  EXPECT_NEAR(g.fill_area(), area, 1e-9);
+  EXPECT_NEAR(g.fill_area(), 0.0369, 2e-4);
+}
+
+TEST(RigGeometry, InsideTroughKeepsSpheresOffTheWalls)
+{
+  const RigGeometry g = paper_rig();
+  EXPECT_TRUE(g.inside_trough(0.0, 0.006, 0.005));
+  EXPECT_FALSE(g.inside_trough(0.0, 0.004, 0.005));
+  // Just inside the right side at 0.1 m up it: distance to the side plane below r.
+  const dem::Vec3 p = g.point_on_side(Side::right, 0.1, 0.0) +
+                      0.004 * g.inward_normal(Side::right, g.mean_side_angle);
+  EXPECT_FALSE(g.inside_trough(p.y(), p.z(), 0.005));
+  const dem::Vec3 q = g.point_on_side(Side::right, 0.1, 0.0) +
+                      0.006 * g.inward_normal(Side::right, g.mean_side_angle);
+  EXPECT_TRUE(g.inside_trough(q.y(), q.z(), 0.005));
+}
+
+TEST(RigGeometry, MeshesSpanTheRigWithOverhang)
+{
+  const RigGeometry g = paper_rig();
+  const dem::TriangleMesh base = base_mesh(g, 0.02, 1);
+  const dem::TriangleMesh side = side_mesh(g, Side::left, 0.02, 1);
+  double base_area = 0.0, side_area = 0.0;
+  for (std::size_t t = 0; t < 2; ++t) {
+    base_area += base.area(t);
+    side_area += side.area(t);
+  }
+  EXPECT_NEAR(base_area, 0.22 * (0.065 + 0.04), 1e-12);
+  EXPECT_NEAR(side_area, 0.19 * (0.065 + 0.04), 1e-12);
+  EXPECT_NEAR(std::abs(side.normal(0).dot(g.inward_normal(Side::left, g.mean_side_angle))), 1.0,
+              1e-12);
+}
+
+TEST(RigGeometry, RejectsASurchargeSteeperThanTheSides)
+{
+  RigGeometry g = paper_rig();
+  g.surcharge_angle = 40.0 * deg;
+  EXPECT_THROW(g.validate(), std::invalid_argument);
+  g = paper_rig();
+  g.loaded_side_length = 0.2;
+  EXPECT_THROW(g.validate(), std::invalid_argument);
+}
+
+} // namespace
+} // namespace beltsim::rig
