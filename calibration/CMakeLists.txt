@@ -1,0 +1,7 @@
+# Angle-of-repose calibration of DEM materials: an application of the DEM, so
+# it depends on dem/ only (no deal.II, no I/O libraries).
+beltsim_plain_library(beltsim_calibration SOURCES
+  heap_slope.cc
+  lifted_cylinder_test.cc
+  repose_calibration.cc)
+target_link_libraries(beltsim_calibration PUBLIC beltsim_dem)

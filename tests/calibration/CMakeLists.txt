@@ -1,0 +1,3 @@
+beltsim_test(heap_slope_test SOURCES heap_slope_test.cc LIBS beltsim_calibration)
+beltsim_test(repose_calibration_test SOURCES repose_calibration_test.cc LIBS beltsim_calibration)
+beltsim_test(lifted_cylinder_test SOURCES lifted_cylinder_test.cc LIBS beltsim_calibration)
