@@ -31,6 +31,7 @@ add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)
 add_subdirectory(rig)
+add_subdirectory(calibration)
 add_subdirectory(app)
 
 enable_testing()

@@ -1,2 +1,10 @@
-beltsim_test(cli_test SOURCES cli_test.cc run_beltsim.cc LIBS nlohmann_json::nlohmann_json)
+# Runs build/beltsim as a user would.
+add_library(beltsim_run_process STATIC run_beltsim.cc)
+target_include_directories(beltsim_run_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(beltsim_run_process PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(beltsim_run_process PRIVATE BELTSIM_BINARY="$<TARGET_FILE:beltsim>")
+
+beltsim_test(cli_test SOURCES cli_test.cc LIBS beltsim_run_process)
+beltsim_test(calibrate_cli_test SOURCES calibrate_cli_test.cc LIBS beltsim_run_process)
 add_dependencies(cli_test beltsim)
+add_dependencies(calibrate_cli_test beltsim)
