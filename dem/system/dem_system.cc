@@ -22,10 +22,26 @@ std::int64_t DemSystem::add_particle(const Vec3& x, double radius, int material)
 {
   if (material < 0 || material >= materials_.size())
     throw std::out_of_range("DemSystem::add_particle: unknown material");
-  p_.clear_ghosts();
+  begin_particle_edit();
   p_.add(next_id_, x, radius, materials_.material(material).density, material);
-  rebuild_requested_ = true;
   return next_id_++;
+}
+
+void DemSystem::remove_particles(const std::vector<char>& keep)
+{
+  if (keep.size() != p_.n_owned())
+    throw std::invalid_argument("DemSystem::remove_particles: one flag per owned particle");
+  begin_particle_edit();
+  p_.keep(keep);
+}
+
+void DemSystem::begin_particle_edit()
+{
+  // The list's indices are valid until the first edit after a rebuild.
+  if (!rebuild_requested_)
+    list_.set_pending_history(list_.touching_entries(p_));
+  p_.clear_ghosts();
+  rebuild_requested_ = true;
 }
 
 WallLoads& DemSystem::wall_loads(int wall)
@@ -92,6 +108,8 @@ void DemSystem::run(long n, std::ostream* progress, double progress_seconds)
   const auto start = clock::now();
   auto last = start;
   double particle_steps = 0.0;
+  if (progress && !prepared_)
+    *progress << "dem: " << check_time_step().message << std::endl;
   for (long k = 0; k < n; ++k) {
     step();
     particle_steps += static_cast<double>(p_.n_owned());

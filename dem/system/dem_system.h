@@ -29,6 +29,9 @@ public:
 
   // Adds an owned particle at rest (density from its material); returns its global id.
   std::int64_t add_particle(const Vec3& x, double radius, int material);
+  // Removes the owned particles whose flag is false (e.g. those above a target fill surface),
+  // keeping the contact history of the others.  Not counted as lost.
+  void remove_particles(const std::vector<char>& keep);
   ParticleStore& particles() { return p_; }
   const ParticleStore& particles() const { return p_; }
   WallSet& walls() { return walls_; }
@@ -75,6 +78,8 @@ public:
 
 private:
   void prepare();
+  // Before the particle arrays change outside a rebuild: keep the pair history by ids.
+  void begin_particle_edit();
   void advance_positions();
   void update_walls();
   void update_neighbours();

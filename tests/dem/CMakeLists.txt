@@ -9,11 +9,13 @@ set(dem_tests
   system/particle_contacts
   system/dem_system
   system/restart
+  system/force_buffers
   walls/triangle_mesh
   walls/mesh_contact
   walls/wall_kinematics
   walls/wall_loads
   sensors/pressure_pad
+  sensors/load_profile
   bench/box_benchmark
 )
 foreach(t ${dem_tests})

@@ -52,6 +52,25 @@ TEST(DemSystem, PeriodicCrossingKeepsContacts)
   EXPECT_GT(0.025 + 0.5 * periodic.time(), 2 * 0.03 + 0.02); // crossed twice, well past the second
 }
 
+TEST(DemSystem, RemovingParticlesKeepsTheOthersContacts)
+{
+  // A spinning doublet with a bystander that is removed mid-run moves exactly like the doublet
+  // alone: the pair history survives the edit.
+  DemSystem alone = doublet(false), edited = doublet(false);
+  edited.add_particle(Vec3(0.0, 0.05, 0.0), r, 0);
+  alone.run(3000);
+  edited.run(3000);
+  edited.remove_particles({1, 1, 0});
+  alone.run(3000);
+  edited.run(3000);
+  ASSERT_EQ(edited.particles().n_owned(), 2u);
+  EXPECT_EQ(edited.removed_particles(), 0u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t j = edited.particles().id[i] == alone.particles().id[i] ? i : 1 - i;
+    EXPECT_EQ(edited.particles().x[i], alone.particles().x[j]);
+  }
+}
+
 TEST(DemSystem, ParticlesLeavingTheDomainAreRemovedAndCounted)
 {
   DemSettings s = test::quiet_settings(1e-5);
