@@ -1,19 +1,21 @@
 # The CLI: .prm handling (deal.II ParameterHandler) and one file per command.
 add_library(beltsim_app STATIC
   bench_command.cc
+  belt_command.cc
   calibrate_command.cc
   case_parameters.cc
   cli.cc
   command_registry.cc
-  parameters/calibration_parameters.cc
   parameters/dem_parameters.cc
+  parameters/belt_parameters.cc
+  parameters/calibration_parameters.cc
   parameters/material_parameters.cc
   parameters/pad_parameters.cc
   parameters/rig_parameters.cc
   parameters/trough_parameters.cc
   rig_command.cc
   theory_command.cc)
-target_link_libraries(beltsim_app beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_output nlohmann_json::nlohmann_json)
+target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 
 add_executable(beltsim main.cc)

@@ -66,6 +66,7 @@ nlohmann::json BeltCommand::run(const RunContext& context)
       {"max_wing_rotation_deg", max_rotation},
       {"n_dofs", span.n_dofs()},
       {"factorize_s", timings.factorize_s},
+      {"factorize_cpu_s", timings.factorize_cpu_s},
       {"solve_s", timings.solve_s},
       {"assemble_s", timings.assemble_s},
       {"factorizations", timings.factorizations},

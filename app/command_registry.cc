@@ -1,6 +1,7 @@
 #include "app/command_registry.h"
 
 #include "app/bench_command.h"
+#include "app/belt_command.h"
 #include "app/calibrate_command.h"
 #include "app/rig_command.h"
 #include "app/theory_command.h"
@@ -12,8 +13,9 @@ std::vector<std::unique_ptr<Command>> make_commands()
 {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(std::make_unique<TheoryCommand>());
-  commands.push_back(std::make_unique<RigCommand>());
   commands.push_back(std::make_unique<BenchCommand>());
+  commands.push_back(std::make_unique<BeltCommand>());
+  commands.push_back(std::make_unique<RigCommand>());
   commands.push_back(std::make_unique<CalibrateCommand>());
   return commands;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -28,6 +29,13 @@ constexpr double gravity = 9.81; // m/s^2
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double thread_cpu_seconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 int panel_index(Panel p)
@@ -322,6 +330,7 @@ void BeltSpan::Impl::assemble_span_load()
 void BeltSpan::Impl::factorize()
 {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   std::vector<std::size_t> row_start{0};
   std::vector<unsigned int> columns;
   std::vector<double> values;
@@ -334,6 +343,7 @@ void BeltSpan::Impl::factorize()
   }
   direct_solver.factorize(system_matrix.m(), row_start, columns, values);
   timings.factorize_s = seconds_since(start);
+  timings.factorize_cpu_s = thread_cpu_seconds() - cpu_start;
   ++timings.factorizations;
 }
 
@@ -342,9 +352,11 @@ void BeltSpan::Impl::factorize()
 // (a primal-dual active set, Hintermueller, Ito & Kunisch 2002).
 void BeltSpan::Impl::solve(const BeltLoads* loads)
 {
+  const auto map_start = std::chrono::steady_clock::now();
   load = span_load;
   if (loads)
     surface_sampler.add_point_forces(loads->forces, load.begin());
+  timings.map_loads_s = seconds_since(map_start);
 
   constexpr unsigned int max_active_set_steps = 50;
   for (unsigned int step = 0;; ++step) {
@@ -370,7 +382,9 @@ void BeltSpan::Impl::solve(const BeltLoads* loads)
     assemble_system(false);
     factorize();
   }
+  const auto extract_start = std::chrono::steady_clock::now();
   update_surface();
+  timings.extract_surface_s = seconds_since(extract_start);
 }
 
 FieldSampler BeltSpan::Impl::make_sampler(const std::vector<Eigen::Vector3d>& parametric) const

@@ -69,8 +69,11 @@ struct BeltProfiles
 struct SolverTimings
 {
   double assemble_s = 0;
-  double factorize_s = 0; // last factorisation
-  double solve_s = 0;     // last solve (forward/back substitution + constraints)
+  double factorize_s = 0;       // last factorisation
+  double factorize_cpu_s = 0;   // its CPU time: a loaded machine inflates the wall time
+  double solve_s = 0;           // last solve (forward/back substitution + constraints)
+  double map_loads_s = 0;       // last BeltLoads -> right-hand side
+  double extract_surface_s = 0; // last solution -> BeltSurface
   unsigned int factorizations = 0;
 };
 

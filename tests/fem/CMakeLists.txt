@@ -10,3 +10,14 @@ beltsim_test(fem_tests MPI
     idler_supports_test.cc
     trough_geometry_test.cc
   LIBS beltsim_fem beltsim_theory)
+
+# Timings for docs/fem.md; built on request only (cmake --build ... --target belt_span_benchmark).
+add_executable(belt_span_benchmark EXCLUDE_FROM_ALL belt_span_benchmark.cc)
+target_link_libraries(belt_span_benchmark beltsim_fem)
+beltsim_dealii_target(belt_span_benchmark)
+
+# `beltsim belt` end to end (runs the binary like tests/app/cli_test).
+beltsim_test(belt_command_test
+  SOURCES belt_command_test.cc ${PROJECT_SOURCE_DIR}/tests/app/run_beltsim.cc
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(belt_command_test beltsim)
