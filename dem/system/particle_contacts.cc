@@ -18,11 +18,13 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
   const int n_threads = threads_for(rows);
   const bool direct = n_threads == 1;
   if (!direct)
-    buffers.reset(n_threads, p.size());
+    buffers.resize(n_threads, p.size());
   std::size_t touching = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : touching)
   {
     const int t = omp_get_thread_num();
+    if (!direct)
+      buffers.zero(t);
     std::vector<Vec3>& f = direct ? p.force : buffers.force(t);
     std::vector<Vec3>& tq = direct ? p.torque : buffers.torque(t);
 #pragma omp for schedule(static)
@@ -73,9 +75,10 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
         tq[j] -= r.rolling_torque + lever_j * nxt;
       }
     }
+    // The implicit barrier of the loop above: every buffer is complete.
+    if (!direct)
+      buffers.reduce(p);
   }
-  if (!direct)
-    buffers.reduce(p);
   return touching;
 }
 
