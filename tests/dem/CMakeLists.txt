@@ -10,6 +10,7 @@ set(dem_tests
   system/dem_system
   system/restart
   system/force_buffers
+  system/wall_contacts
   walls/triangle_mesh
   walls/mesh_contact
   walls/wall_kinematics

@@ -1,0 +1,43 @@
+#include "../dem_test_scene.h"
+#include "../walls/mesh_builders.h"
+#include "dem/system/wall_contacts.h"
+
+#include <gtest/gtest.h>
+
+namespace beltsim::dem {
+
+namespace {
+
+// A non-rotating sphere dropped onto a running belt (surface velocity 0.5 m/s along x).
+Vec3 velocity_on_belt(bool mesh)
+{
+  DemSettings s = test::quiet_settings(1e-5);
+  s.gravity = Vec3(0, 0, -9.81);
+  s.integrate_rotation = false;
+  DemSystem dem(s, test::single_material(test::pair_properties(0.5, 0.6)));
+  const Vec3 belt_speed(0.5, 0, 0.3); // the normal part must be ignored
+  if (mesh) {
+    TriangleMesh m = test::flat_grid(-0.2, 0.2, -0.05, 0.05, 0.0, 16, 4);
+    m.set_surface_velocity(belt_speed);
+    dem.walls().add_mesh(std::move(m));
+  } else {
+    dem.walls().add_plane({Vec3::Zero(), Vec3::UnitZ(), 0, belt_speed});
+  }
+  dem.add_particle(Vec3(0, 0, 0.0026), 2.5e-3, 0);
+  dem.run(20000); // friction mu g = 5.9 m/s^2 reaches 0.5 m/s in 0.09 s
+  EXPECT_LT(dem.particles().x[0].x(), 0.2);
+  return dem.particles().v[0];
+}
+
+} // namespace
+
+TEST(WallContacts, RunningBeltCarriesAParticleAtItsSurfaceVelocity)
+{
+  for (bool mesh : {false, true}) {
+    const Vec3 v = velocity_on_belt(mesh);
+    EXPECT_NEAR(v.x(), 0.5, 0.005) << (mesh ? "mesh" : "plane");
+    EXPECT_NEAR(v.z(), 0.0, 1e-3);
+  }
+}
+
+} // namespace beltsim::dem
