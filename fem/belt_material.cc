@@ -12,7 +12,7 @@ VoigtMatrix orthotropic_stiffness(const BeltMaterial& m)
     throw std::invalid_argument("BeltMaterial: moduli must be positive");
 
   // Compliance of the normal block, S_ij = -nu_ij / E_i (Jones, Mechanics of
-  // Composite Materials, eq. 2.47), symmetric because nu_ij / E_i = nu_ji / E_j.
+  // Composite Materials, ch. 2), symmetric because nu_ij / E_i = nu_ji / E_j.
   const double s[3][3] = {
       {1 / e1, -nu / e1, -nu / e1}, {-nu / e1, 1 / e2, -nu / e2}, {-nu / e1, -nu / e2, 1 / e3}};
   // Invert the 3x3 block by cofactors.

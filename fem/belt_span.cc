@@ -226,7 +226,8 @@ void BeltSpan::Impl::make_constraints()
 // Pre-stressed linear elasticity, for all test functions v:
 //   a(u, v) = int eps(v) : C : eps(u) + sigma_0 : (grad(u)^T grad(v)) dV.
 // The second term is the geometric (initial-stress) stiffness (Bathe, Finite
-// Element Procedures, eq. 6.69, linearised about the pre-stressed reference).
+// Element Procedures, ch. 6: the initial-stress term of the linearised
+// total-Lagrangian formulation about the pre-stressed reference).
 // With sigma_0 = sigma_xx e_x (x) e_x it reads sigma_xx du_k/dx dv_k/dx: the
 // string stiffness that makes the belt sag like a cable between idlers.
 void BeltSpan::Impl::assemble_system(bool include_unconstrained_stiffness)
