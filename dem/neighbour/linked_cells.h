@@ -34,7 +34,7 @@ public:
 private:
   Vec3 lower_ = Vec3::Zero();
   double size_ = 1.0;
-  std::array<int, 3> dims_{1, 1, 1};
+  std::array<int, 3> dims_{{1, 1, 1}};
   std::vector<std::size_t> cell_of_;
   std::vector<std::size_t> cell_start_;
   std::vector<std::size_t> members_;
