@@ -17,6 +17,7 @@ set(dem_tests
   walls/wall_loads
   sensors/pressure_pad
   sensors/load_profile
+  sensors/contact_monitor
   bench/box_benchmark
 )
 foreach(t ${dem_tests})
