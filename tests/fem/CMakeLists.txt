@@ -17,7 +17,5 @@ target_link_libraries(belt_span_benchmark beltsim_fem)
 beltsim_dealii_target(belt_span_benchmark)
 
 # `beltsim belt` end to end (runs the binary like tests/app/cli_test).
-beltsim_test(belt_command_test
-  SOURCES belt_command_test.cc ${PROJECT_SOURCE_DIR}/tests/app/run_beltsim.cc
-  LIBS nlohmann_json::nlohmann_json)
+beltsim_test(belt_command_test SOURCES belt_command_test.cc LIBS beltsim_run_process)
 add_dependencies(belt_command_test beltsim)
