@@ -1,5 +1,6 @@
 # Tests of the DEM engine, one executable per concept, named like the file under test.
 set(dem_tests
+  particles/size_distribution
   contact/restitution
   contact/hertz_mindlin
   contact/linear_spring_dashpot
