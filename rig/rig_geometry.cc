@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace beltsim::rig {
 namespace {
@@ -13,13 +14,6 @@ void require(bool ok, const std::string& message)
 {
   if (!ok)
     throw std::invalid_argument(message);
-}
-
-// Two triangles over the quadrilateral a-b-c-d (counter-clockwise seen from the normal side).
-dem::TriangleMesh quad_mesh(const dem::Vec3& a, const dem::Vec3& b, const dem::Vec3& c,
-                            const dem::Vec3& d, int material)
-{
-  return dem::TriangleMesh({a, b, c, d}, {{{0, 1, 2}}, {{0, 2, 3}}}, material);
 }
 
 } // namespace
@@ -90,20 +84,34 @@ double RigGeometry::fill_area() const
   return below_edges + surcharge;
 }
 
-dem::TriangleMesh base_mesh(const RigGeometry& g, double overhang, int material)
+dem::TriangleMesh trough_mesh(const RigGeometry& g, double overhang, int material)
 {
-  const double x0 = -overhang, x1 = g.length + overhang, h = 0.5 * g.base_width;
-  return quad_mesh({x0, -h, 0.0}, {x1, -h, 0.0}, {x1, h, 0.0}, {x0, h, 0.0}, material);
+  const dem::Vec3 dx(1.0, 0.0, 0.0);
+  std::vector<dem::Vec3> v;
+  for (const dem::Vec3& p :
+       {g.point_on_side(Side::left, g.side_length, 0.0), g.junction(Side::left),
+        g.junction(Side::right), g.point_on_side(Side::right, g.side_length, 0.0)})
+    for (double x : {-overhang, g.length + overhang})
+      v.push_back(p + x * dx);
+  // Three quads (left side, base, right side) between consecutive vertex pairs; mesh contacts
+  // are two-sided, so the winding does not matter.
+  std::vector<std::array<int, 3>> t;
+  for (int q = 0; q < 3; ++q) {
+    const int a = 2 * q, b = 2 * q + 1, c = 2 * q + 3, d = 2 * q + 2;
+    t.push_back({a, b, c});
+    t.push_back({a, c, d});
+  }
+  return dem::TriangleMesh(std::move(v), std::move(t), material);
 }
 
-dem::TriangleMesh side_mesh(const RigGeometry& g, Side s, double overhang, int material)
+std::optional<Side> moving_side(const RigGeometry& g, const dem::Vec3& reference_vertex)
 {
-  const double x0 = -overhang, x1 = g.length + overhang;
-  const dem::Vec3 bottom = g.junction(s),
-                  top = bottom + g.side_length * g.up_side(s, g.mean_side_angle);
-  const dem::Vec3 dx(1.0, 0.0, 0.0);
-  // Mesh contacts are two-sided, so the winding does not matter.
-  return quad_mesh(bottom + x0 * dx, bottom + x1 * dx, top + x1 * dx, top + x0 * dx, material);
+  const double tolerance = 1e-9 * g.base_width;
+  if (reference_vertex.y() < -0.5 * g.base_width - tolerance)
+    return Side::left;
+  if (reference_vertex.y() > 0.5 * g.base_width + tolerance)
+    return Side::right;
+  return std::nullopt;
 }
 
 } // namespace beltsim::rig

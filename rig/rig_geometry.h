@@ -8,6 +8,7 @@
 #include "dem/walls/triangle_mesh.h"
 
 #include <array>
+#include <optional>
 
 namespace beltsim::rig {
 
@@ -60,9 +61,15 @@ struct RigGeometry
   double fill_area() const;
 };
 
-// Walls of the rig at β₀ as meshes (in x they reach `overhang` beyond [0, length], so that
-// particles near the end walls or the periodic boundary meet faces, not mesh edges).
-dem::TriangleMesh base_mesh(const RigGeometry& g, double overhang, int material);
-dem::TriangleMesh side_mesh(const RigGeometry& g, Side s, double overhang, int material);
+// Base and both sides at β₀ as one mesh, the sides sharing the junction edges with the base: at
+// those concave edges the mesh's edge rules then leave a sphere in the corner with its two face
+// contacts (separate meshes would add spurious contacts with their boundary edges).  In x it
+// reaches `overhang` beyond [0, length], so that particles near the end walls or the periodic
+// boundary meet faces, not mesh edges.  Vertex order: left top, left junction, right junction,
+// right top, each at x = -overhang then x = length + overhang.
+dem::TriangleMesh trough_mesh(const RigGeometry& g, double overhang, int material);
+
+// The side a trough mesh vertex moves with; nullopt for the junction (hinge) vertices.
+std::optional<Side> moving_side(const RigGeometry& g, const dem::Vec3& reference_vertex);
 
 } // namespace beltsim::rig

@@ -55,10 +55,7 @@ RigSimulation::RigSimulation(const RigSettings& s, const dem::DemSettings& dem,
   const RigGeometry& g = s_.geometry;
   // Meshes reach two diameters beyond the end walls or the period.
   const double overhang = 2.0 * sizes.max_diameter();
-  dem_.walls().add_mesh(base_mesh(g, overhang, belt_material));
-  for (Side side : both_sides)
-    side_walls_[static_cast<int>(side)] =
-        dem_.walls().add_mesh(side_mesh(g, side, overhang, belt_material));
+  trough_wall_ = dem_.walls().add_mesh(trough_mesh(g, overhang, belt_material));
   if (!g.periodic) {
     dem_.walls().add_plane({dem::Vec3::Zero(), dem::Vec3::UnitX(), end_wall_material, {}});
     dem_.walls().add_plane(
@@ -73,8 +70,8 @@ bool RigSimulation::advance(long steps)
     if (InterruptGuard::requested())
       return false;
     // The DEM places walls at the end of the step's position update, so the sides go to t + dt.
-    for (std::size_t i = 0; i < sides_.size(); ++i)
-      place_mesh(dem_.walls().mesh(side_walls_[i]), *sides_[i], dem_.time() + dt);
+    if (left_)
+      place_trough(dem_.walls().mesh(trough_wall_), s_.geometry, *left_, *right_, dem_.time() + dt);
     dem_.step();
     progress_.step(dem_.time(), dem_.particles().n_owned());
   }
@@ -103,7 +100,7 @@ void RigSimulation::add_sensors()
   const RigGeometry& g = s_.geometry;
   const CycleClock c = clock();
   for (Side side : both_sides) {
-    const int wall = side_walls_[static_cast<int>(side)];
+    const int wall = trough_wall_; // pads and profiles select their side by position
     for (const auto& [position, start] :
          {std::pair{"bottom", s_.pads.bottom_start}, std::pair{"top", s_.pads.top_start}}) {
       dem::PressurePadSettings p;
@@ -148,8 +145,8 @@ bool RigSimulation::oscillate()
   const double start = progress_.elapsed_seconds();
   t_start_ = dem_.time();
   add_sensors();
-  for (Side side : both_sides)
-    sides_.push_back(std::make_unique<SideKinematics>(s_.geometry, side, *motion_, t_start_));
+  left_ = std::make_unique<SideKinematics>(s_.geometry, Side::left, *motion_, t_start_);
+  right_ = std::make_unique<SideKinematics>(s_.geometry, Side::right, *motion_, t_start_);
   const long steps =
       std::lround(s_.measurement.cycles / motion_->frequency() / dem_.settings().time_step);
   const bool finished = advance(steps);

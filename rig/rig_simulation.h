@@ -100,8 +100,8 @@ private:
   dem::DemSystem dem_;
   const dem::SizeDistribution& sizes_;
   std::unique_ptr<SideAngle> motion_;
-  std::vector<std::unique_ptr<SideKinematics>> sides_;
-  std::array<int, 2> side_walls_{};
+  std::unique_ptr<SideKinematics> left_, right_;
+  int trough_wall_ = -1;
   Progress progress_;
   FillReport fill_;
   std::vector<RigPad> pads_;

@@ -113,13 +113,18 @@ dem::RigidMotion SideKinematics::at(double t) const
   return m;
 }
 
-void place_mesh(dem::TriangleMesh& mesh, const dem::WallKinematics& k, double t)
+void place_trough(dem::TriangleMesh& mesh, const RigGeometry& g, const SideKinematics& left,
+                  const SideKinematics& right, double t)
 {
-  const dem::RigidMotion m = k.at(t);
-  std::vector<dem::Vec3> x(mesh.n_vertices()), v(mesh.n_vertices());
+  const dem::RigidMotion motion[2] = {left.at(t), right.at(t)};
+  std::vector<dem::Vec3> x(mesh.n_vertices()), v(mesh.n_vertices(), dem::Vec3::Zero());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = m.position(mesh.reference_vertex(i));
-    v[i] = m.velocity_at(x[i]);
+    x[i] = mesh.reference_vertex(i);
+    if (const auto side = moving_side(g, x[i])) {
+      const dem::RigidMotion& m = motion[static_cast<int>(*side)];
+      x[i] = m.position(x[i]);
+      v[i] = m.velocity_at(x[i]);
+    }
   }
   mesh.set_vertex_state(x, v);
 }

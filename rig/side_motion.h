@@ -81,8 +81,10 @@ private:
   double t_start_;
 };
 
-// Places a mesh by prescribed rigid kinematics through its vertex state (meshes built with
-// set_kinematics() only accept the DEM's own motion kinds).
-void place_mesh(dem::TriangleMesh& mesh, const dem::WallKinematics& k, double t);
+// Places the trough mesh (trough_mesh()) at time t through its vertex state: each side's
+// vertices by that side's kinematics, the hinge vertices fixed.  (Meshes built with
+// set_kinematics() only accept the DEM's own motion kinds, and one mesh has one motion.)
+void place_trough(dem::TriangleMesh& mesh, const RigGeometry& g, const SideKinematics& left,
+                  const SideKinematics& right, double t);
 
 } // namespace beltsim::rig

@@ -5,4 +5,4 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
 cd "$root"
-exec "$root/build/beltsim" theory "$@"
+exec "$root/build/beltsim" rig "$root/cases/rig_default.prm" "$@"

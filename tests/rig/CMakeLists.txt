@@ -5,3 +5,14 @@ foreach(t ${rig_tests})
   beltsim_test(rig_${short}_test SOURCES ${t}_test.cc LIBS beltsim_rig)
 endforeach()
 
+beltsim_test(rig_command_test SOURCES rig_command_test.cc LIBS beltsim_run_process)
+add_dependencies(rig_command_test beltsim)
+
+# The paper's findings on the three 10 mm cases.  One ctest entry for the whole executable:
+# gtest_discover_tests would start one process per test and run the cases once per test.
+add_executable(rig_comparison_test rig_comparison_test.cc)
+target_link_libraries(rig_comparison_test PRIVATE beltsim_run_process GTest::gtest_main)
+target_compile_definitions(rig_comparison_test PRIVATE BELTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(rig_comparison_test beltsim)
+add_test(NAME rig_comparison COMMAND rig_comparison_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(rig_comparison PROPERTIES TIMEOUT 1800 ENVIRONMENT "OMP_NUM_THREADS=1")

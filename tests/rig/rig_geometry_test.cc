@@ -70,20 +70,28 @@ TEST(RigGeometry, InsideTroughKeepsSpheresOffTheWalls)
   EXPECT_TRUE(g.inside_trough(q.y(), q.z(), 0.005));
 }
 
-TEST(RigGeometry, MeshesSpanTheRigWithOverhang)
+TEST(RigGeometry, TroughMeshJoinsBaseAndSidesAtSharedJunctionEdges)
 {
   const RigGeometry g = paper_rig();
-  const dem::TriangleMesh base = base_mesh(g, 0.02, 1);
-  const dem::TriangleMesh side = side_mesh(g, Side::left, 0.02, 1);
-  double base_area = 0.0, side_area = 0.0;
-  for (std::size_t t = 0; t < 2; ++t) {
-    base_area += base.area(t);
-    side_area += side.area(t);
-  }
-  EXPECT_NEAR(base_area, 0.22 * (0.065 + 0.04), 1e-12);
-  EXPECT_NEAR(side_area, 0.19 * (0.065 + 0.04), 1e-12);
-  EXPECT_NEAR(std::abs(side.normal(0).dot(g.inward_normal(Side::left, g.mean_side_angle))), 1.0,
-              1e-12);
+  const dem::TriangleMesh m = trough_mesh(g, 0.02, 1);
+  ASSERT_EQ(m.n_triangles(), 6u);
+  ASSERT_EQ(m.n_vertices(), 8u);
+  double area = 0.0;
+  for (std::size_t t = 0; t < m.n_triangles(); ++t)
+    area += m.area(t);
+  EXPECT_NEAR(area, (0.22 + 2 * 0.19) * (0.065 + 0.04), 1e-12);
+  // Every junction edge is shared: no triangle has a boundary edge along x.
+  int boundary = 0;
+  for (std::size_t t = 0; t < m.n_triangles(); ++t)
+    for (int e = 0; e < 3; ++e)
+      boundary += m.edge_neighbour(t, e) < 0;
+  EXPECT_EQ(boundary, 2 + 3 * 2); // the two top edges and two end edges per quad
+  int moving = 0;
+  for (std::size_t v = 0; v < m.n_vertices(); ++v)
+    moving += moving_side(g, m.reference_vertex(v)).has_value();
+  EXPECT_EQ(moving, 4);
+  EXPECT_EQ(moving_side(g, g.point_on_side(Side::left, 0.1, 0.0)), Side::left);
+  EXPECT_FALSE(moving_side(g, g.junction(Side::right)).has_value());
 }
 
 TEST(RigGeometry, RejectsASurchargeSteeperThanTheSides)

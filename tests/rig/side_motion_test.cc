@@ -72,28 +72,35 @@ TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
   g.mean_side_angle = 35.0 * deg;
   g.surcharge_angle = 15.0 * deg;
   const DriveSideAngle drive(paper_drive());
-  for (Side side : both_sides) {
-    SideKinematics k(g, side, drive, 1.0);
-    dem::TriangleMesh mesh = side_mesh(g, side, 0.01, 0);
-    place_mesh(mesh, k, 1.1); // phase 0.25: closed
-    const double beta = drive.angle(0.1);
-    for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
-      const dem::Vec3 d = mesh.vertex(v) - g.junction(side);
-      const double along = std::hypot(d.y(), d.z());
-      if (along < 1e-12)
-        continue; // on the hinge
-      EXPECT_NEAR(std::atan2(d.z(), std::abs(d.y())), beta, 1e-12);
-      EXPECT_NEAR(along, g.side_length, 1e-12);
-      // Vertex velocity: ω × r with |ω| = dβ/dt, upwards-and-inwards while closing.
-      EXPECT_NEAR(mesh.vertex_velocity(v).norm(), drive.rate(0.1) * along, 1e-12);
+  const SideKinematics left(g, Side::left, drive, 1.0), right(g, Side::right, drive, 1.0);
+  dem::TriangleMesh mesh = trough_mesh(g, 0.01, 0);
+  place_trough(mesh, g, left, right, 1.1); // phase 0.25: closed
+  const double beta = drive.angle(0.1);
+  for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
+    const auto side = moving_side(g, mesh.reference_vertex(v));
+    if (!side) { // the hinges stay
+      EXPECT_EQ((mesh.vertex(v) - mesh.reference_vertex(v)).norm(), 0.0);
+      EXPECT_EQ(mesh.vertex_velocity(v).norm(), 0.0);
+      continue;
     }
-    place_mesh(mesh, k, 1.0 + 0.05);
-    const dem::Vec3 tip = mesh.vertex(2) - g.junction(side);
-    const dem::Vec3 v = mesh.vertex_velocity(2);
-    // Closing (β growing) moves the tip towards the centre line and up.
-    EXPECT_LT(v.y() * side_sign(side), 0.0);
-    EXPECT_GT(v.z(), 0.0);
-    EXPECT_NEAR(v.dot(tip), 0.0, 1e-12);
+    const dem::Vec3 d = mesh.vertex(v) - g.junction(*side) - dem::Vec3(mesh.vertex(v).x(), 0, 0);
+    EXPECT_NEAR(std::atan2(d.z(), std::abs(d.y())), beta, 1e-12);
+    EXPECT_NEAR(d.norm(), g.side_length, 1e-12);
+    EXPECT_GT(d.y() * side_sign(*side), 0.0); // still on its own side
+    // Vertex velocity: |ω × r| = (dβ/dt) r.
+    EXPECT_NEAR(mesh.vertex_velocity(v).norm(), drive.rate(0.1) * g.side_length, 1e-12);
+  }
+  place_trough(mesh, g, left, right, 1.05); // closing, mid-stroke
+  for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
+    const auto side = moving_side(g, mesh.reference_vertex(v));
+    if (!side)
+      continue;
+    const dem::Vec3 tip = mesh.vertex(v) - g.junction(*side) - dem::Vec3(mesh.vertex(v).x(), 0, 0);
+    const dem::Vec3 u = mesh.vertex_velocity(v);
+    // Closing (β growing) moves the tip towards the centre line and up, perpendicular to the side.
+    EXPECT_LT(u.y() * side_sign(*side), 0.0);
+    EXPECT_GT(u.z(), 0.0);
+    EXPECT_NEAR(u.dot(tip), 0.0, 1e-12);
   }
 }
 
