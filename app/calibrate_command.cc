@@ -21,14 +21,14 @@ constexpr calibration::LiftedCylinderMaterials scene_ids{0, 1, 2};
 
 } // namespace
 
-void CalibrateCommand::declare_parameters(dealii::ParameterHandler &prm) const
+void CalibrateCommand::declare_parameters(dealii::ParameterHandler& prm) const
 {
   MaterialParameters::declare(prm);
   DemParameters::declare(prm);
   CalibrationParameters::declare(prm);
 }
 
-void CalibrateCommand::parse_parameters(dealii::ParameterHandler &prm)
+void CalibrateCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
   material_.parse(prm);
   dem_.parse(prm);
@@ -92,7 +92,7 @@ std::string CalibrateCommand::calibrated_material_section(double value) const
   return section;
 }
 
-nlohmann::json CalibrateCommand::run(const RunContext &context)
+nlohmann::json CalibrateCommand::run(const RunContext& context)
 {
   const int threads = dem_.apply_threads();
   std::size_t particles = 0;
@@ -124,7 +124,7 @@ nlohmann::json CalibrateCommand::run(const RunContext &context)
   nlohmann::json trials = nlohmann::json::array();
   std::ostringstream csv;
   csv << "value,angle_deg\n";
-  for (const auto &t : result.trials) {
+  for (const auto& t : result.trials) {
     material_file << " " << t.value << " -> " << t.angle * degrees_per_radian << ";";
     trials.push_back({{"value", t.value}, {"angle_deg", t.angle * degrees_per_radian}});
     csv << t.value << "," << t.angle * degrees_per_radian << "\n";
@@ -150,13 +150,14 @@ nlohmann::json CalibrateCommand::run(const RunContext &context)
                             {"threads", threads},
                             {"material_file", destination.string()}};
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
-  output::run_plot_script("plot_calibration.py", {(context.output_dir / "summary.json").string(),
-                                                  (context.output_dir / "calibration.png").string()});
+  output::run_plot_script("plot_calibration.py",
+                          {(context.output_dir / "summary.json").string(),
+                           (context.output_dir / "calibration.png").string()});
 
   std::printf("Angle-of-repose calibration: %s\n  %s = %.4g -> %.2f deg (target %.1f-%.1f deg), "
               "%s after %zu trials\n  material file: %s\n",
-              material_.name.c_str(), calibration_.parameter.c_str(), result.best.value,
-              angle_deg, material_.repose_angle_min * degrees_per_radian,
+              material_.name.c_str(), calibration_.parameter.c_str(), result.best.value, angle_deg,
+              material_.repose_angle_min * degrees_per_radian,
               material_.repose_angle_max * degrees_per_radian,
               result.converged ? "converged" : "NOT converged", result.trials.size(),
               destination.c_str());

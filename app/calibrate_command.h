@@ -10,16 +10,17 @@
 
 namespace beltsim::app {
 
-class CalibrateCommand : public Command {
+class CalibrateCommand : public Command
+{
 public:
   std::string name() const override { return "calibrate"; }
   std::string summary() const override
   {
     return "Angle-of-repose calibration (lifted cylinder) of a DEM material";
   }
-  void declare_parameters(dealii::ParameterHandler &prm) const override;
-  void parse_parameters(dealii::ParameterHandler &prm) override;
-  nlohmann::json run(const RunContext &context) override;
+  void declare_parameters(dealii::ParameterHandler& prm) const override;
+  void parse_parameters(dealii::ParameterHandler& prm) override;
+  nlohmann::json run(const RunContext& context) override;
 
 private:
   /// One lifted-cylinder test with the calibrated parameter set to `value`.
@@ -30,7 +31,7 @@ private:
   MaterialParameters material_{};
   DemParameters dem_{};
   CalibrationParameters calibration_{};
-  dealii::ParameterHandler *prm_ = nullptr; // owned by the CLI for the whole run
+  dealii::ParameterHandler* prm_ = nullptr; // owned by the CLI for the whole run
 };
 
 } // namespace beltsim::app

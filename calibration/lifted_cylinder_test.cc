@@ -32,7 +32,7 @@ dem::TriangleMesh make_tube(double radius, double height, int segments, int mate
   return dem::TriangleMesh(std::move(vertices), std::move(triangles), material);
 }
 
-double rms_velocity(const dem::ParticleStore &p)
+double rms_velocity(const dem::ParticleStore& p)
 {
   double sum = 0.0;
   for (std::size_t i = 0; i < p.n_owned(); ++i)
@@ -42,12 +42,10 @@ double rms_velocity(const dem::ParticleStore &p)
 
 } // namespace
 
-LiftedCylinderResult run_lifted_cylinder(const LiftedCylinderSettings &test,
-                                         const dem::DemSettings &settings,
-                                         const dem::MaterialTable &materials,
-                                         const LiftedCylinderMaterials &ids,
-                                         const dem::SizeDistributionSettings &sizes,
-                                         std::ostream *progress)
+LiftedCylinderResult
+run_lifted_cylinder(const LiftedCylinderSettings& test, const dem::DemSettings& settings,
+                    const dem::MaterialTable& materials, const LiftedCylinderMaterials& ids,
+                    const dem::SizeDistributionSettings& sizes, std::ostream* progress)
 {
   const auto start = std::chrono::steady_clock::now();
   const double R = 0.5 * test.cylinder_diameter;
@@ -68,9 +66,9 @@ LiftedCylinderResult run_lifted_cylinder(const LiftedCylinderSettings &test,
 
   std::mt19937_64 rng(test.seed);
   const double d_max = distribution->max_diameter();
-  for (const auto &p : dem::lattice_insertion(
+  for (const auto& p : dem::lattice_insertion(
            Vec3(-R, -R, 0), Vec3(R, R, test.fill_height), *distribution, 1000000, rng,
-           [&](const Vec3 &x, double r) { return std::hypot(x.x(), x.y()) < R - r - 0.05 * d_max; }))
+           [&](const Vec3&x, double r) { return std::hypot(x.x(), x.y()) < R - r - 0.05 * d_max; }))
     dem.add_particle(p.x, p.radius, ids.particle);
 
   const auto steps_for = [&](double seconds) {
@@ -96,18 +94,20 @@ LiftedCylinderResult run_lifted_cylinder(const LiftedCylinderSettings &test,
 
   // Rest: run in slices until the heap stops moving.
   const long slice = steps_for(0.05);
-  for (long k = 0; k < steps_for(test.max_rest_time) && rms_velocity(dem.particles()) > test.rest_velocity;
+  for (long k = 0;
+       k < steps_for(test.max_rest_time) && rms_velocity(dem.particles()) > test.rest_velocity;
        k += slice)
     dem.run(slice, progress);
 
-  const auto &p = dem.particles();
+  const auto& p = dem.particles();
   std::vector<Vec3> x(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_owned()));
   std::vector<double> r(p.radius.begin(),
                         p.radius.begin() + static_cast<std::ptrdiff_t>(p.n_owned()));
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {fit_heap_slope(x, r, Vec3::Zero(), 0.0, d_max), p.n_owned(), dem.removed_particles(),
-          dem.time(), seconds};
+  const HeapSlope slope = fit_heap_slope(x, r, Vec3::Zero(), 0.0, d_max);
+  return {slope,        p.n_owned(), dem.removed_particles(), dem.time(), seconds,
+          std::move(x), std::move(r)};
 }
 
 } // namespace beltsim::calibration

@@ -11,10 +11,12 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <vector>
 
 namespace beltsim::calibration {
 
-struct LiftedCylinderSettings {
+struct LiftedCylinderSettings
+{
   double cylinder_diameter = 0.1; ///< inner diameter [m]
   double fill_height = 0.12;      ///< height of the loose fill before settling [m]
   double lift_speed = 0.1;        ///< [m/s]
@@ -25,25 +27,27 @@ struct LiftedCylinderSettings {
 };
 
 /// Material ids in `materials`: the particles, the floor and the tube.
-struct LiftedCylinderMaterials {
+struct LiftedCylinderMaterials
+{
   int particle = 0;
   int floor = 1;
   int cylinder = 2;
 };
 
-struct LiftedCylinderResult {
+struct LiftedCylinderResult
+{
   HeapSlope slope;
-  std::size_t particles; ///< in the heap at the end
-  std::size_t removed;   ///< rolled out of the domain (spheres without rolling resistance do)
-  double simulated_time; ///< [s]
-  double wall_seconds;   ///< elapsed run time [s]
+  std::size_t particles;      ///< in the heap at the end
+  std::size_t removed;        ///< rolled out of the domain (spheres without rolling resistance do)
+  double simulated_time;      ///< [s]
+  double wall_seconds;        ///< elapsed run time [s]
+  std::vector<dem::Vec3> x;   ///< final particle centres [m], the heap's axis at the origin
+  std::vector<double> radius; ///< [m]
 };
 
-LiftedCylinderResult run_lifted_cylinder(const LiftedCylinderSettings &test,
-                                         const dem::DemSettings &settings,
-                                         const dem::MaterialTable &materials,
-                                         const LiftedCylinderMaterials &ids,
-                                         const dem::SizeDistributionSettings &sizes,
-                                         std::ostream *progress = nullptr);
+LiftedCylinderResult
+run_lifted_cylinder(const LiftedCylinderSettings& test, const dem::DemSettings& settings,
+                    const dem::MaterialTable& materials, const LiftedCylinderMaterials& ids,
+                    const dem::SizeDistributionSettings& sizes, std::ostream* progress = nullptr);
 
 } // namespace beltsim::calibration

@@ -8,17 +8,17 @@
 
 namespace beltsim::calibration {
 
-ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget &target, double start,
+ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, double start,
                                                double lower, double upper, int max_trials,
-                                               const std::function<double(double)> &measure)
+                                               const std::function<double(double)>& measure)
 {
   if (!(lower < upper) || start < lower || start > upper || max_trials < 1)
     throw std::invalid_argument("repose calibration: need lower < upper, start in between and "
                                 "at least one trial");
   ReposeCalibrationResult result{false, {start, 0.0}, {}, ""};
   const double aim = 0.5 * (target.angle_min + target.angle_max);
-  const auto miss = [&](const ReposeTrial &t) {
-    return t.angle < target.angle_min ? target.angle_min - t.angle
+  const auto miss = [&](const ReposeTrial& t) {
+    return t.angle < target.angle_min   ? target.angle_min - t.angle
            : t.angle > target.angle_max ? t.angle - target.angle_max
                                         : 0.0;
   };

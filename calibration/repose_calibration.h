@@ -9,17 +9,20 @@
 
 namespace beltsim::calibration {
 
-struct ReposeTarget {
+struct ReposeTarget
+{
   double angle_min; ///< [rad]
   double angle_max; ///< [rad]
 };
 
-struct ReposeTrial {
+struct ReposeTrial
+{
   double value; ///< the parameter tried
   double angle; ///< angle of repose reached [rad]
 };
 
-struct ReposeCalibrationResult {
+struct ReposeCalibrationResult
+{
   bool converged;
   ReposeTrial best; ///< the trial inside the range, or the one closest to it
   std::vector<ReposeTrial> trials;
@@ -29,8 +32,8 @@ struct ReposeCalibrationResult {
 /// `measure(value)` runs one angle-of-repose test and returns the angle [rad].
 /// The search starts at `start`, stays inside [lower, upper] and stops after
 /// `max_trials` tests.
-ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget &target, double start,
+ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, double start,
                                                double lower, double upper, int max_trials,
-                                               const std::function<double(double)> &measure);
+                                               const std::function<double(double)>& measure);
 
 } // namespace beltsim::calibration

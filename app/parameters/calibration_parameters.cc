@@ -5,7 +5,7 @@
 
 namespace beltsim::app {
 
-void CalibrationParameters::declare(dealii::ParameterHandler &prm)
+void CalibrationParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   prm.enter_subsection("calibration");
@@ -36,7 +36,7 @@ void CalibrationParameters::declare(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void CalibrationParameters::parse(dealii::ParameterHandler &prm)
+void CalibrationParameters::parse(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("calibration");
   parameter = prm.get("parameter");

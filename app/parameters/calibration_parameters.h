@@ -5,12 +5,12 @@
 #include "calibration/lifted_cylinder_test.h"
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace beltsim::app {
 
-struct CalibrationParameters {
+struct CalibrationParameters
+{
   std::string parameter; ///< "rolling friction" or "particle friction" (material entries)
   double lower_bound;    ///< search interval of the parameter [-]
   double upper_bound;
@@ -18,8 +18,8 @@ struct CalibrationParameters {
   calibration::LiftedCylinderSettings test;
   std::string output_material_file; ///< empty: material_calibrated.prm in the run folder
 
-  static void declare(dealii::ParameterHandler &prm);
-  void parse(dealii::ParameterHandler &prm);
+  static void declare(dealii::ParameterHandler& prm);
+  void parse(dealii::ParameterHandler& prm);
 };
 
 } // namespace beltsim::app

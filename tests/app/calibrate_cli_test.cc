@@ -3,10 +3,9 @@
 // tests/calibration/; here the command's search, outputs and exit codes.
 #include "tests/app/run_beltsim.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using beltsim::test::fresh_directory;
@@ -19,7 +18,7 @@ const std::string small_scene =
     "--set \"calibration/cylinder diameter=0.08\" --set \"calibration/fill height=0.08\" "
     "--set \"calibration/lift speed=0.1\" --set \"calibration/max rest time=0.3\" ";
 
-std::string read(const std::string &path)
+std::string read(const std::string& path)
 {
   std::ifstream in(path);
   std::ostringstream text;
@@ -34,7 +33,8 @@ TEST(CalibrateCli, WritesAMaterialFileThatOtherCommandsRead)
   const auto dir = fresh_directory("calibrate_wide");
   const auto run = run_beltsim("calibrate " + small_scene +
                                "--set \"material/repose angle min=5\" --set \"material/repose "
-                               "angle max=45\" --json --output " + dir);
+                               "angle max=45\" --json --output " +
+                               dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = run.summary();
   EXPECT_TRUE(summary["converged"].get<bool>());
@@ -46,8 +46,8 @@ TEST(CalibrateCli, WritesAMaterialFileThatOtherCommandsRead)
   EXPECT_NE(material.find("set rolling friction"), std::string::npos);
   EXPECT_NE(material.find("converged"), std::string::npos);
   // The written file is a valid material section for every command.
-  const auto theory = run_beltsim("theory " + dir + "/material_calibrated.prm --output " + dir +
-                                  "/theory");
+  const auto theory =
+      run_beltsim("theory " + dir + "/material_calibrated.prm --output " + dir + "/theory");
   EXPECT_EQ(theory.exit_code, 0) << theory.err;
 }
 
@@ -58,7 +58,8 @@ TEST(CalibrateCli, UnreachableTargetFailsButKeepsItsOutputs)
                                "--set \"material/rolling friction=0.02\" --set "
                                "\"calibration/lower bound=0.01\" --set \"calibration/upper "
                                "bound=0.03\" --set \"material/repose angle min=60\" --set "
-                               "\"material/repose angle max=70\" --output " + dir);
+                               "\"material/repose angle max=70\" --output " +
+                               dir);
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_NE(run.err.find("cannot be reached"), std::string::npos) << run.err;
   EXPECT_NE(read(dir + "/material_calibrated.prm").find("NOT converged"), std::string::npos);

@@ -3,7 +3,6 @@
 #include "calibration/lifted_cylinder_test.h"
 
 #include <gtest/gtest.h>
-
 #include <numbers>
 
 using namespace beltsim;

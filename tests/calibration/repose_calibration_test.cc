@@ -1,9 +1,8 @@
 // The search on a known monotone response θ(μ).
 #include "calibration/repose_calibration.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace beltsim::calibration;
@@ -13,18 +12,21 @@ namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
 // A saturating response like that of the angle of repose to rolling friction.
-double response(double mu) { return (20.0 + 25.0 * mu / (mu + 0.2)) * deg; }
+double response(double mu)
+{
+  return (20.0 + 25.0 * mu / (mu + 0.2)) * deg;
+}
 
 } // namespace
 
 TEST(ReposeCalibration, FindsAValueInsideANarrowRange)
 {
   int calls = 0;
-  const auto result = calibrate_repose_angle({32 * deg, 34 * deg}, 0.05, 0.0, 1.0, 8,
-                                             [&](double mu) {
-                                               ++calls;
-                                               return response(mu);
-                                             });
+  const auto result =
+      calibrate_repose_angle({32 * deg, 34 * deg}, 0.05, 0.0, 1.0, 8, [&](double mu) {
+        ++calls;
+        return response(mu);
+      });
   ASSERT_TRUE(result.converged) << result.message;
   EXPECT_GE(result.best.angle, 32 * deg);
   EXPECT_LE(result.best.angle, 34 * deg);
