@@ -36,6 +36,9 @@ public:
   /// Applies one --set "section/sub/key=value" with the file's validation.
   void apply_override(const std::string& assignment);
 
+  /// Whether `path` ("section/key") is a declared entry.
+  bool declares(const std::string &path) const { return entries_.count(path) > 0; }
+
   /// The parameters as actually used, in .prm syntax with documentation.
   std::string as_prm() const;
 

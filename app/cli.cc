@@ -136,7 +136,11 @@ int run(const std::vector<std::string>& argv)
               << parameters.help();
     return exit_success;
   }
-  if (args.case_file)
+  // `beltsim bench box`: a bare name (no .prm) selects a built-in case of a
+  // command that declares a top-level `case` entry.
+  if (args.case_file && args.case_file->extension() != ".prm" && parameters.declares("case"))
+    parameters.apply_override("case=" + args.case_file->string());
+  else if (args.case_file)
     parameters.read_file(*args.case_file);
   for (const auto& assignment : args.overrides)
     parameters.apply_override(assignment);

@@ -125,3 +125,15 @@ TEST(Cli, HelpListsParametersWithUnitsAndDefaults)
   EXPECT_EQ(run_beltsim("nosuchcommand").exit_code, 2);
   EXPECT_EQ(run_beltsim("theory --bogus").exit_code, 2);
 }
+
+TEST(Cli, BareCaseNameSelectsABuiltInCase)
+{
+  const auto run = run_beltsim("bench box --set \"settle steps=5\" --set \"timed steps=5\" --set "
+                               "threads=1 --json --output " + fresh_directory("bench_box"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = run.summary();
+  EXPECT_EQ(summary["particles"].get<int>(), 17820);
+  EXPECT_EQ(summary["threads"].get<int>(), 1);
+  EXPECT_GT(summary["particle_steps_per_s"].get<double>(), 0.0);
+  EXPECT_EQ(run_beltsim("bench nonsense").exit_code, 2);
+}
