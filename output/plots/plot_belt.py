@@ -2,11 +2,12 @@
 
 usage: plot_belt.py BELT_PROFILES.h5 OUT.png
 """
-import os
 import sys
 
 import h5py
 import matplotlib.pyplot as plt
+
+from figure_file import save_figure
 
 
 def main(h5_path, png_path):
@@ -24,11 +25,7 @@ def main(h5_path, png_path):
     for ax in (ax_sag, ax_rot):
         ax.grid(True, alpha=0.3)
     fig.suptitle("FE belt span between idlers")
-    fig.tight_layout()
-    # Write beside the target and rename: no half-written PNG on interruption.
-    tmp = png_path + ".tmp.png"
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, png_path)
+    save_figure(fig, png_path)
 
 
 if __name__ == "__main__":

@@ -3,10 +3,11 @@
 usage: plot_calibration.py SUMMARY.json OUT.png
 """
 import json
-import os
 import sys
 
 import matplotlib.pyplot as plt
+
+from figure_file import save_figure
 
 
 def main(summary_path, png_path):
@@ -27,10 +28,7 @@ def main(summary_path, png_path):
     ax.set_title(f"Lifted-cylinder calibration: {s['material']}")
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    tmp = os.path.join(os.path.dirname(png_path) or ".", "." + os.path.basename(png_path) + ".tmp.png")
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, png_path)
+    save_figure(fig, png_path)
 
 
 if __name__ == "__main__":

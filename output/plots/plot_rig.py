@@ -13,13 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-
-def save(fig, path):
-    tmp = os.path.join(os.path.dirname(path) or ".", "." + os.path.basename(path) + ".tmp.png")
-    fig.tight_layout()
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, path)
-    plt.close(fig)
+from figure_file import save_figure
 
 
 def kh_lines(ax, s, vertical=False):
@@ -50,7 +44,7 @@ def pad_traces(f, s, out):
     bottom.set_ylabel("pad pressure [Pa]")
     top.legend(fontsize=7)
     bottom.legend(fontsize=7, loc="upper right")
-    save(fig, os.path.join(out, "pad_traces.png"))
+    save_figure(fig, os.path.join(out, "pad_traces.png"))
 
 
 def profiles(f, s, out):
@@ -67,7 +61,7 @@ def profiles(f, s, out):
     ax.set_title(f"Average load profile on the inclined side: {s['material']}")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    save(fig, os.path.join(out, "load_profiles.png"))
+    save_figure(fig, os.path.join(out, "load_profiles.png"))
 
 
 def main(h5_path, summary_path, out):

@@ -3,11 +3,12 @@
 usage: plot_theory.py THEORY.h5 SUMMARY.json OUT.png
 """
 import json
-import os
 import sys
 
 import h5py
 import matplotlib.pyplot as plt
+
+from figure_file import save_figure
 
 
 def main(h5_path, summary_path, png_path):
@@ -30,10 +31,7 @@ def main(h5_path, summary_path, png_path):
     ax.set_title(f"Krause–Hettler wedge: {s['material']}")
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    tmp = os.path.join(os.path.dirname(png_path) or ".", "." + os.path.basename(png_path) + ".tmp.png")
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, png_path)
+    save_figure(fig, png_path)
 
 
 if __name__ == "__main__":
