@@ -2,6 +2,7 @@
 
 #include "app/case_parameters.h"
 #include "app/input_error.h"
+#include "app/parameters/dem_parameters.h"
 #include "output/atomic_file.h"
 
 #include <cstdio>
@@ -12,8 +13,7 @@ namespace beltsim::app {
 void BenchCommand::declare_parameters(dealii::ParameterHandler& prm) const
 {
   using dealii::Patterns::Integer;
-  declare_quantity(prm, "threads", "0", Integer(0, 1024), "-",
-                   "OpenMP threads of the DEM; 0 uses all cores.");
+  DemParameters::declare_threads(prm);
   prm.declare_entry("case", "box", dealii::Patterns::Selection("box"),
                     "Benchmark case: box = ../shared/bench/liggghts/in.box.");
   declare_quantity(prm, "settle steps", "60000", Integer(0), "-",

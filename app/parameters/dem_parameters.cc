@@ -11,8 +11,7 @@ void DemParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
-  declare_quantity(prm, "threads", "0", Integer(0, 1024), "-",
-                   "OpenMP threads of the DEM; 0 uses all cores.");
+  declare_threads(prm);
   prm.enter_subsection("dem");
   declare_quantity(prm, "time step", "2e-5", Double(1e-9, 1e-2), "s",
                    "DEM time step; refused above the max time step fraction of the Rayleigh time "
@@ -31,6 +30,12 @@ void DemParameters::declare(dealii::ParameterHandler& prm)
   declare_quantity(prm, "seed", "49979687", Integer(0), "-",
                    "Seed of the random packing; other seeds give other packings.");
   prm.leave_subsection();
+}
+
+void DemParameters::declare_threads(dealii::ParameterHandler& prm)
+{
+  declare_quantity(prm, "threads", "0", dealii::Patterns::Integer(0, 1024), "-",
+                   "OpenMP threads of the DEM; 0 uses all cores.");
 }
 
 void DemParameters::parse(dealii::ParameterHandler& prm)

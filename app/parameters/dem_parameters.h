@@ -15,6 +15,8 @@ struct DemParameters
   int threads;        ///< OpenMP threads; 0 = all cores
 
   static void declare(dealii::ParameterHandler& prm);
+  /// The top-level `threads` entry alone, for commands without a DEM scene.
+  static void declare_threads(dealii::ParameterHandler& prm);
   void parse(dealii::ParameterHandler& prm);
   /// Sets the OpenMP thread count; returns the count in force.
   int apply_threads() const;
