@@ -55,9 +55,9 @@ TEST(CalibrateCli, UnreachableTargetFailsButKeepsItsOutputs)
 {
   const auto dir = fresh_directory("calibrate_unreachable");
   const auto run = run_beltsim("calibrate " + small_scene +
-                               "--set \"material/rolling friction=0.02\" --set "
-                               "\"calibration/lower bound=0.01\" --set \"calibration/upper "
-                               "bound=0.03\" --set \"material/repose angle min=60\" --set "
+                               "--set \"material/rolling friction=0.3\" --set "
+                               "\"calibration/lower bound=0.25\" --set \"calibration/upper "
+                               "bound=0.35\" --set \"material/repose angle min=60\" --set "
                                "\"material/repose angle max=70\" --output " +
                                dir);
   EXPECT_EQ(run.exit_code, 1) << run.err;
