@@ -122,6 +122,7 @@ void VerletList::build(const ParticleStore& p, double skin)
   touching_.assign(partner_.size(), 0);
   apply_pending(p);
   x_at_build_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(n_owned));
+  ++builds_;
 }
 
 void VerletList::apply_pending(const ParticleStore& p)

@@ -53,6 +53,8 @@ public:
   }
   const LinkedCells& cells() const { return cells_; }
   double skin() const { return skin_; }
+  // Number of builds so far: data derived from the list's layout is stale when it changes.
+  std::uint64_t builds() const { return builds_; }
 
   // Remembers the history of the touching pairs by global ids; call before the particles are
   // wrapped, removed or re-sorted, then build().
@@ -81,6 +83,7 @@ private:
   // Sorted by (min id, max id); filled from the old list just before a rebuild.
   std::vector<Entry> pending_;
   bool pending_given_ = false;
+  std::uint64_t builds_ = 0;
 };
 
 } // namespace beltsim::dem

@@ -207,10 +207,6 @@ void DemSystem::rebuild_neighbours()
 
 void DemSystem::compute_contact_forces()
 {
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    p_.force[i].setZero();
-    p_.torque[i].setZero();
-  }
   pair_contacts_ = compute_particle_contacts(law(), p_, list_, s_.time_step, buffers_);
   p_.fold_ghost_forces();
 }

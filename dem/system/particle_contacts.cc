@@ -5,6 +5,7 @@
 #include "dem/core/parallel.h"
 
 #include <omp.h>
+#include <stdexcept>
 
 namespace beltsim::dem {
 
@@ -15,20 +16,16 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
                          VerletList& list, double dt, ForceBuffers& buffers)
 {
   const std::size_t rows = list.n_rows();
+  if (rows != p.n_owned())
+    throw std::logic_error("compute_particle_contacts: the Verlet list is out of date");
   const int n_threads = threads_for(rows);
-  const bool direct = n_threads == 1;
-  if (!direct)
-    buffers.resize(n_threads, p.size());
+  buffers.setup(n_threads, list, p);
   std::size_t touching = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : touching)
   {
     const int t = omp_get_thread_num();
-    if (!direct)
-      buffers.zero(t);
-    std::vector<Vec3>& f = direct ? p.force : buffers.force(t);
-    std::vector<Vec3>& tq = direct ? p.torque : buffers.torque(t);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < rows; ++i) {
+    buffers.start(t, p);
+    for (std::size_t i = buffers.begin(t); i < buffers.end(t); ++i) {
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
       for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
@@ -69,15 +66,14 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
         const ContactResult r =
             contact_force(model, law.rolling, c, kin, list.tangential(k), list.rolling(k), dt);
         const Vec3 nxt = n.cross(r.tangential);
-        f[i] += r.force;
-        f[j] -= r.force;
-        tq[i] += r.rolling_torque - lever_i * nxt;
-        tq[j] -= r.rolling_torque + lever_j * nxt;
+        p.force[i] += r.force;
+        buffers.force(t, j, p) -= r.force;
+        p.torque[i] += r.rolling_torque - lever_i * nxt;
+        buffers.torque(t, j, p) -= r.rolling_torque + lever_j * nxt;
       }
     }
-    // The implicit barrier of the loop above: every buffer is complete.
-    if (!direct)
-      buffers.reduce(p);
+#pragma omp barrier
+    buffers.finish(t, p);
   }
   return touching;
 }

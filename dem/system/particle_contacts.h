@@ -17,7 +17,7 @@ struct ContactLaw
   const CoefficientTable& coefficients;
 };
 
-// Particle-particle contact forces over the half Verlet list, added to p.force and p.torque
+// Particle-particle contact forces over the half Verlet list: sets p.force and p.torque to them
 // (ghost slots included; fold them afterwards).  Updates the pair histories and returns the
 // number of touching pairs.
 std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,

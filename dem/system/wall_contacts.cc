@@ -6,6 +6,8 @@
 #include "dem/walls/mesh_contact.h"
 
 #include <array>
+#include <omp.h>
+#include <vector>
 
 namespace beltsim::dem {
 
@@ -27,15 +29,42 @@ WallContactHistory* matching_history(std::array<WallContactHistory, max_contacts
   return nullptr;
 }
 
+// Particle ranges of equal expected cost per thread.  A particle in contact with walls costs far
+// more than one far from them, and in cell order such particles cluster (the floor's layer comes
+// first), so equal counts would leave one thread waiting.  Each particle's result is independent
+// of the partition, which is therefore free to change from step to step.
+std::vector<std::size_t> balanced_ranges(const ParticleStore& p, int n_threads)
+{
+  const std::size_t n = p.n_owned();
+  std::vector<std::size_t> cuts(n_threads + 1, n);
+  cuts[0] = 0;
+  if (n_threads == 1)
+    return cuts;
+  constexpr std::size_t contact_cost = 8; // in units of a particle with no wall nearby
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    total += 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[i]);
+  std::size_t sum = 0, i = 0;
+  for (int t = 1; t < n_threads; ++t) {
+    const std::size_t target = total * static_cast<std::size_t>(t) / n_threads;
+    for (; i < n && sum < target; ++i)
+      sum += 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[i]);
+    cuts[t] = i;
+  }
+  return cuts;
+}
+
 template <class Model>
 std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& walls,
                       ParticleStore& p, double dt, std::vector<WallContactRecord>& records)
 {
   const std::size_t n = p.n_owned();
   records.resize(n * max_contacts);
+  const int n_threads = threads_for(n);
+  const std::vector<std::size_t> cuts = balanced_ranges(p, n_threads);
   std::size_t total = 0;
-#pragma omp parallel for schedule(static) reduction(+ : total) num_threads(threads_for(n))
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel num_threads(n_threads) reduction(+ : total)
+  for (std::size_t i = cuts[omp_get_thread_num()]; i < cuts[omp_get_thread_num() + 1]; ++i) {
     WallContactRecord* rec = &records[i * max_contacts];
     int count = 0;
     const Vec3 c = p.x[i];
