@@ -31,10 +31,11 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double thread_cpu_seconds()
+// All threads: the BLAS under CHOLMOD runs its own.
+double process_cpu_seconds()
 {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
@@ -331,7 +332,7 @@ void BeltSpan::Impl::assemble_span_load()
 void BeltSpan::Impl::factorize()
 {
   const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_seconds();
+  const double cpu_start = process_cpu_seconds();
   std::vector<std::size_t> row_start{0};
   std::vector<unsigned int> columns;
   std::vector<double> values;
@@ -344,7 +345,7 @@ void BeltSpan::Impl::factorize()
   }
   direct_solver.factorize(system_matrix.m(), row_start, columns, values);
   timings.factorize_s = seconds_since(start);
-  timings.factorize_cpu_s = thread_cpu_seconds() - cpu_start;
+  timings.factorize_cpu_s = process_cpu_seconds() - cpu_start;
   ++timings.factorizations;
 }
 

@@ -70,7 +70,7 @@ struct SolverTimings
 {
   double assemble_s = 0;
   double factorize_s = 0;       // last factorisation
-  double factorize_cpu_s = 0;   // its CPU time: a loaded machine inflates the wall time
+  double factorize_cpu_s = 0;   // its CPU time, all threads: a loaded machine inflates the wall time
   double solve_s = 0;           // last solve (forward/back substitution + constraints)
   double map_loads_s = 0;       // last BeltLoads -> right-hand side
   double extract_surface_s = 0; // last solution -> BeltSurface

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libdeal.ii-dev          # brings PETSc, HDF5, MPI, p4est, UMFPACK
   libeigen3-dev libhdf5-dev libgtest-dev nlohmann-json3-dev
+  libopenblas0-pthread    # optimised BLAS for CHOLMOD (fem/): replaces the reference BLAS by update-alternatives
   python3-matplotlib python3-h5py python3-numpy  # plots from the HDF5 outputs
 )
 # Optional: the peer DEM code for side-by-side benchmarks (BELTSIM_WITH_LIGGGHTS=1).
