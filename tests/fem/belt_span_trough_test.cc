@@ -68,18 +68,69 @@ TEST(TroughedBelt, WingRotationGrowsAsTensionFalls)
   EXPECT_GT(low, 1.2 * mid);
 }
 
-// Measured trend of the chord rotation: it grows from E_trans = 100 MPa to the
-// 50 MPa default, but falls again below about 40 MPa, where the centre panel's
-// own bending takes over (docs/fem.md, "Verification").
-TEST(TroughedBelt, WingRotationGrowsAsTransverseModulusFallsToTheDefault)
+BeltSpanParameters with_transverse_modulus(double modulus)
 {
   BeltSpanParameters p = wing_loaded_belt();
-  p.material.transverse_modulus = 100e6;
-  p.material.shear_modulus = 100e6 / 2.6;
-  const double stiff = peak_rotation(p);
-  p.material.transverse_modulus = 50e6;
-  p.material.shear_modulus = 50e6 / 2.6;
-  EXPECT_GT(peak_rotation(p), stiff);
+  p.material.transverse_modulus = modulus;
+  p.material.shear_modulus = modulus / 2.6;
+  return p;
+}
+
+// Rotation (rad, > 0 opening) of the right wing's mid-surface chord from s0 to
+// s1 at mid-span: over the whole wing it is the trough opening of profiles();
+// over a short piece at the fold or at the edge it is the local slope there.
+double chord_rotation(const BeltSpan& span, double s0, double s1)
+{
+  const BeltSpanParameters& p = span.parameters();
+  const TroughCrossSection section(p.trough, p.material.thickness);
+  const double x = p.idlers.spacing / 2;
+  const auto deformed = [&](double s) {
+    const Eigen::Vector3d u = span.midsurface_displacement(x, s);
+    return Eigen::Vector2d(section.point(s, 0) + Eigen::Vector2d(u.y(), u.z()));
+  };
+  const Eigen::Vector2d d = deformed(s1) - deformed(s0);
+  return p.trough.trough_angle - std::atan2(d.y(), d.x());
+}
+
+// While the belt is stiff enough across to carry the wing as a plate turning
+// about the fold, a softer belt lets the wing turn further.  The bending
+// length l = (D a^2 / (pi^2 sigma0 h))^(1/4), D = E_trans h^3 / (12 (1 - nu^2)),
+// is 0.65 w at 400 MPa and 0.46 w at 100 MPa (w the wing width): the plate range.
+TEST(TroughedBelt, WingRotationGrowsAsTransverseModulusFallsWhileTheWingActsAsAPlate)
+{
+  double stiffer = peak_rotation(with_transverse_modulus(400e6));
+  for (const double modulus : {200e6, 100e6}) {
+    const double softer = peak_rotation(with_transverse_modulus(modulus));
+    EXPECT_GT(softer, 1.05 * stiffer) << "E_trans = " << modulus;
+    stiffer = softer;
+  }
+}
+
+// Below the plate range (l < 0.4 w from 50 MPa down) the wing bends instead of
+// turning: it keeps turning further at the fold, but its outer part flattens
+// towards independent longitudinal strings, each deflected by its own load, so
+// the chord fold -> edge, the trough opening, turns less again (docs/fem.md).
+TEST(TroughedBelt, BelowThePlateRangeTheWingBendsInsteadOfTurning)
+{
+  const TroughCrossSection section(TroughShape{}, BeltMaterial{}.thickness);
+  const double c = section.fold_s(), e = section.edge_s(), piece = 0.05 * (e - c);
+  double fold_slope = 0, edge_slope = 0, opening = 0;
+  for (const double modulus : {400e6, 50e6, 10e6, 2e6}) {
+    const BeltSpan span(with_transverse_modulus(modulus));
+    const double fold = chord_rotation(span, c, c + piece);
+    const double edge = chord_rotation(span, e - piece, e);
+    const double whole = chord_rotation(span, c, e);
+    if (modulus < 400e6) {
+      EXPECT_GT(fold, 1.2 * fold_slope) << "E_trans = " << modulus;
+      if (modulus < 50e6) {
+        EXPECT_LT(edge, edge_slope - 0.5 * degree) << "E_trans = " << modulus;
+        EXPECT_LT(whole, 0.9 * opening) << "E_trans = " << modulus;
+      }
+    }
+    fold_slope = fold;
+    edge_slope = edge;
+    opening = whole;
+  }
 }
 
 // An upward pull on both wing edges at the idler would need the wing rolls to
