@@ -1,4 +1,14 @@
-beltsim_plain_library(beltsim_output SOURCES atomic_file.cc hdf5_file.cc plot_script.cc)
-target_link_libraries(beltsim_output PUBLIC nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5)
+# The output layer: files of runs, kept out of the physics cores (dem/ has no I/O libraries).
+beltsim_plain_library(beltsim_output SOURCES
+  atomic_file.cc
+  dem_snapshots.cc
+  hdf5_file.cc
+  plot_script.cc
+  pvd_collection.cc
+  sensor_series.cc
+  vtu_file.cc
+)
+target_link_libraries(beltsim_output PUBLIC beltsim_dem nlohmann_json::nlohmann_json
+  PRIVATE HDF5::HDF5)
 target_compile_definitions(beltsim_output PUBLIC
   BELTSIM_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

@@ -122,7 +122,11 @@ void DemSystem::run(long n, std::ostream* progress, double progress_seconds)
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double eta = elapsed / static_cast<double>(k + 1) * static_cast<double>(n - k - 1);
     *progress << "dem: t = " << time_ << " s, step " << k + 1 << "/" << n << ", "
-              << particle_steps / elapsed << " particle-steps/s, ETA " << eta << " s" << std::endl;
+              << particle_steps / elapsed << " particle-steps/s, ETA " << eta << " s";
+    if (wall_contacts_dropped_ > 0)
+      *progress << "; WARNING: " << wall_contacts_dropped_ << " particle-steps touched more than "
+                << ParticleStore::max_wall_contacts << " walls, extra contacts left out";
+    *progress << std::endl;
   }
 }
 
@@ -213,7 +217,9 @@ void DemSystem::compute_contact_forces()
 
 void DemSystem::apply_wall_forces()
 {
-  wall_contact_count_ = apply_wall_contacts(law(), walls_, p_, s_.time_step, records_);
+  const WallContactCount count = apply_wall_contacts(law(), walls_, p_, s_.time_step, records_);
+  wall_contact_count_ = count.contacts;
+  wall_contacts_dropped_ += count.particles_over_limit;
   if (loads_.empty())
     return;
   for (auto& l : loads_)

@@ -61,6 +61,9 @@ public:
   std::size_t removed_particles() const { return removed_; }
   std::size_t pair_contacts() const { return pair_contacts_; }
   std::size_t wall_contact_count() const { return wall_contact_count_; }
+  // Particle-steps in which a particle touched more walls than it has contact slots
+  // (ParticleStore::max_wall_contacts); the extra contacts were left out.  Should stay 0.
+  std::size_t wall_contacts_dropped() const { return wall_contacts_dropped_; }
   const std::vector<WallContactRecord>& wall_contacts() const { return records_; }
   double kinetic_energy() const;
   // Elastic energy stored in all particle and wall contacts.
@@ -112,6 +115,7 @@ private:
   std::size_t removed_ = 0;
   std::size_t pair_contacts_ = 0;
   std::size_t wall_contact_count_ = 0;
+  std::size_t wall_contacts_dropped_ = 0;
   std::size_t rebuilds_ = 0;
   std::int64_t next_id_ = 0;
 };

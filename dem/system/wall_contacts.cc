@@ -55,15 +55,15 @@ std::vector<std::size_t> balanced_ranges(const ParticleStore& p, int n_threads)
 }
 
 template <class Model>
-std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& walls,
-                      ParticleStore& p, double dt, std::vector<WallContactRecord>& records)
+WallContactCount wall_loop(const Model& model, const ContactLaw& law, const WallSet& walls,
+                           ParticleStore& p, double dt, std::vector<WallContactRecord>& records)
 {
   const std::size_t n = p.n_owned();
   records.resize(n * max_contacts);
   const int n_threads = threads_for(n);
   const std::vector<std::size_t> cuts = balanced_ranges(p, n_threads);
-  std::size_t total = 0;
-#pragma omp parallel num_threads(n_threads) reduction(+ : total)
+  std::size_t total = 0, dropped = 0;
+#pragma omp parallel num_threads(n_threads) reduction(+ : total, dropped)
   for (std::size_t i = cuts[omp_get_thread_num()]; i < cuts[omp_get_thread_num() + 1]; ++i) {
     WallContactRecord* rec = &records[i * max_contacts];
     int count = 0;
@@ -72,27 +72,39 @@ std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& 
 
     // Collect this step's contacts: planes first, then meshes, in wall order.
     std::array<Vec3, max_contacts> wall_velocity;
-    for (std::size_t k = 0; k < walls.planes().size() && count < max_contacts; ++k) {
+    bool full = false; // more contacts than slots: the extra ones are counted, not kept
+    for (std::size_t k = 0; k < walls.planes().size(); ++k) {
       const PlaneWall& w = walls.planes()[k];
       const double dist = w.distance(c);
       if (dist >= r)
         continue;
+      if (count == max_contacts) {
+        full = true;
+        break;
+      }
       rec[count] = {walls.plane_ids()[k], -1,      Vec3::Zero(), c - dist * w.normal, w.normal,
                     Vec3::Zero(),         r - dist};
       wall_velocity[count++] = w.tangential_surface_velocity();
     }
-    for (std::size_t m = 0; m < walls.meshes().size() && count < max_contacts; ++m) {
+    for (std::size_t m = 0; m < walls.meshes().size() && !full; ++m) {
       const TriangleMesh& mesh = walls.meshes()[m];
       const MeshCandidates& cand = walls.candidates(m);
-      std::array<MeshContact, max_contacts> found;
-      const int nf = find_mesh_contacts(mesh, cand.row(i), cand.row_size(i), c, r, found.data(),
-                                        max_contacts - count);
+      // One slot more than is free tells whether any contact is left out.
+      std::array<MeshContact, max_contacts + 1> found;
+      const int free = max_contacts - count;
+      int nf =
+          find_mesh_contacts(mesh, cand.row(i), cand.row_size(i), c, r, found.data(), free + 1);
+      if (nf > free) {
+        full = true;
+        nf = free;
+      }
       for (int f = 0; f < nf; ++f) {
         rec[count] = {walls.mesh_ids()[m], found[f].triangle, found[f].bary,   found[f].point,
                       found[f].normal,     Vec3::Zero(),      found[f].overlap};
         wall_velocity[count++] = mesh.velocity_at(found[f].triangle, found[f].bary);
       }
     }
+    dropped += full ? 1 : 0;
 
     const int n_old = p.wall_contact_count[i];
     if (count == 0 && n_old == 0)
@@ -132,13 +144,13 @@ std::size_t wall_loop(const Model& model, const ContactLaw& law, const WallSet& 
     p.wall_contact_count[i] = count;
     total += static_cast<std::size_t>(count);
   }
-  return total;
+  return {total, dropped};
 }
 
 } // namespace
 
-std::size_t apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
-                                double dt, std::vector<WallContactRecord>& records)
+WallContactCount apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
+                                     double dt, std::vector<WallContactRecord>& records)
 {
   return visit_contact_model(
       law.model, [&](const auto& model) { return wall_loop(model, law, walls, p, dt, records); });

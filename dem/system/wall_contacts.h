@@ -24,8 +24,15 @@ struct WallContactRecord
 // records of the step are written to records[i * max_wall_contacts + s].  A new contact inherits
 // the history of a contact of the last step with the same triangle, or else with the same wall
 // and a nearly parallel normal, so a particle sliding across triangle edges keeps its spring.
-// Returns the number of contacts.
-std::size_t apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
-                                double dt, std::vector<WallContactRecord>& records);
+// A particle has ParticleStore::max_wall_contacts slots; contacts beyond them are left out and
+// counted, because a scene that needs more (a sphere in a tight corner of many walls) is then
+// wrong and must say so.
+struct WallContactCount
+{
+  std::size_t contacts = 0;
+  std::size_t particles_over_limit = 0; // particles that touched more walls than they have slots
+};
+WallContactCount apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
+                                     double dt, std::vector<WallContactRecord>& records);
 
 } // namespace beltsim::dem

@@ -40,4 +40,32 @@ TEST(WallContacts, RunningBeltCarriesAParticleAtItsSurfaceVelocity)
   }
 }
 
+namespace {
+
+// A sphere squeezed symmetrically by `planes` planes (floor first, then side walls), each
+// overlapping it by the same amount; returns the particle-steps over the slot limit.
+std::size_t over_limit_after_one_step(int planes)
+{
+  DemSystem dem(test::quiet_settings(), test::single_material(test::pair_properties(0.5, 0.5)));
+  const double r = 2.5e-3, gap = 0.99 * r;
+  const Vec3 normals[] = {Vec3::UnitZ(), Vec3::UnitX(),  -Vec3::UnitX(),
+                          Vec3::UnitY(), -Vec3::UnitY(), -Vec3::UnitZ()};
+  for (int k = 0; k < planes; ++k)
+    dem.walls().add_plane({-gap * normals[k], normals[k], 0, Vec3::Zero()});
+  dem.add_particle(Vec3::Zero(), r, 0);
+  dem.step();
+  EXPECT_EQ(dem.wall_contact_count(), static_cast<std::size_t>(std::min(planes, 4)));
+  return dem.wall_contacts_dropped();
+}
+
+} // namespace
+
+TEST(WallContacts, ContactsBeyondTheSlotsAreCountedNotSilentlyLost)
+{
+  // The first step evaluates the contacts twice: once for the initial forces, once after the move.
+  EXPECT_EQ(over_limit_after_one_step(4), 0u);
+  EXPECT_EQ(over_limit_after_one_step(5), 2u);
+  EXPECT_EQ(over_limit_after_one_step(6), 2u);
+}
+
 } // namespace beltsim::dem

@@ -1,0 +1,107 @@
+#include "output/dem_snapshots.h"
+
+#include <cstdio>
+
+namespace beltsim::output {
+
+namespace {
+
+void append(std::vector<double>& out, const dem::Vec3& v)
+{
+  out.insert(out.end(), {v.x(), v.y(), v.z()});
+}
+
+} // namespace
+
+VtuGrid particle_grid(const dem::ParticleStore& p)
+{
+  const std::size_t n = p.n_owned();
+  VtuGrid g;
+  g.cell_type = VtkCell::vertex;
+  VtuArray radius{"radius [m]", 1, {}}, velocity{"velocity [m/s]", 3, {}},
+      spin{"angular velocity [rad/s]", 3, {}}, force{"force [N]", 3, {}},
+      material{"material [-]", 1, {}}, id{"id [-]", 1, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    append(g.points, p.x[i]);
+    g.connectivity.push_back(static_cast<std::int64_t>(i));
+    radius.values.push_back(p.radius[i]);
+    append(velocity.values, p.v[i]);
+    append(spin.values, p.omega[i]);
+    append(force.values, p.force[i]);
+    material.values.push_back(p.material[i]);
+    id.values.push_back(static_cast<double>(p.id[i]));
+  }
+  g.point_data = {std::move(radius), std::move(velocity), std::move(spin),
+                  std::move(force),  std::move(material), std::move(id)};
+  return g;
+}
+
+VtuGrid wall_grid(const dem::SensorContext& c)
+{
+  VtuGrid g;
+  g.cell_type = VtkCell::triangle;
+  VtuArray wall{"wall [-]", 1, {}}, force{"force [N]", 3, {}}, pressure{"pressure [Pa]", 1, {}},
+      velocity{"velocity [m/s]", 3, {}};
+  // First triangle of each wall in the merged grid, by wall id.
+  std::vector<std::size_t> first(c.walls.size(), 0);
+  for (int w = 0; w < c.walls.size(); ++w) {
+    if (!c.walls.is_mesh(w))
+      continue;
+    const dem::TriangleMesh& m = c.walls.mesh(w);
+    const auto base = static_cast<std::int64_t>(g.n_points());
+    first[w] = wall.values.size();
+    for (std::size_t v = 0; v < m.n_vertices(); ++v) {
+      append(g.points, m.vertex(v));
+      append(velocity.values, m.vertex_velocity(v));
+    }
+    for (std::size_t t = 0; t < m.n_triangles(); ++t) {
+      for (int k : m.triangle(t))
+        g.connectivity.push_back(base + k);
+      wall.values.push_back(w);
+    }
+  }
+  force.values.assign(3 * wall.values.size(), 0.0);
+  pressure.values.assign(wall.values.size(), 0.0);
+  dem::for_each_wall_contact(c, [&](const dem::WallContactRecord& r) {
+    if (r.triangle < 0)
+      return;
+    const std::size_t cell = first[r.wall] + static_cast<std::size_t>(r.triangle);
+    for (int d = 0; d < 3; ++d)
+      force.values[3 * cell + d] -= r.force[d]; // the wall feels the opposite
+    // Compressive: the particle is pushed along the normal, away from the wall.
+    pressure.values[cell] += r.force.dot(r.normal) / c.walls.mesh(r.wall).area(r.triangle);
+  });
+  g.point_data = {std::move(velocity)};
+  g.cell_data = {std::move(wall), std::move(force), std::move(pressure)};
+  return g;
+}
+
+DemSnapshots::DemSnapshots(std::filesystem::path folder, double interval)
+    : folder_(std::move(folder)), interval_(interval), particles_(folder_ / "particles.pvd"),
+      walls_(folder_ / "walls.pvd")
+{
+  std::filesystem::create_directories(folder_ / "snapshots");
+}
+
+void DemSnapshots::record(const dem::SensorContext& c)
+{
+  if (c.time < next_ - 0.5 * c.dt)
+    return;
+  write(c);
+  while (next_ < c.time + 0.5 * c.dt)
+    next_ += interval_;
+}
+
+void DemSnapshots::write(const dem::SensorContext& c)
+{
+  char index[16];
+  std::snprintf(index, sizeof index, "%06zu", particles_.size());
+  const std::string particles = std::string("snapshots/particles_") + index + ".vtu",
+                    walls = std::string("snapshots/walls_") + index + ".vtu";
+  write_vtu(folder_ / particles, particle_grid(c.particles));
+  write_vtu(folder_ / walls, wall_grid(c));
+  particles_.add(c.time, particles);
+  walls_.add(c.time, walls);
+}
+
+} // namespace beltsim::output

@@ -1,0 +1,40 @@
+#pragma once
+// ParaView snapshots of a DEM scene, taken as a sensor so that any DEM run can add them:
+//   <folder>/particles.pvd  spheres: radius, velocity, angular velocity, force, material, id
+//   <folder>/walls.pvd      all mesh walls: wall id, per-triangle force and pressure of the
+//                           step, vertex velocities (infinite planes are not drawn)
+//   <folder>/snapshots/     the .vtu files they list
+// Each .vtu and .pvd is written atomically, so an interrupted run leaves readable collections.
+
+#include "dem/sensors/sensor.h"
+#include "output/pvd_collection.h"
+#include "output/vtu_file.h"
+
+#include <filesystem>
+
+namespace beltsim::output {
+
+// The spheres of a scene as VTK vertex cells.
+VtuGrid particle_grid(const dem::ParticleStore& p);
+// All mesh walls in one grid, with this step's contact loads per triangle.
+VtuGrid wall_grid(const dem::SensorContext& c);
+
+class DemSnapshots final : public dem::Sensor
+{
+public:
+  // Takes a snapshot every `interval` [s] of simulated time, from the first step on.
+  DemSnapshots(std::filesystem::path folder, double interval);
+  void record(const dem::SensorContext& c) override;
+  std::vector<const dem::TimeSeries*> series() const override { return {}; }
+  // Takes a snapshot now, whatever the interval.
+  void write(const dem::SensorContext& c);
+  std::size_t count() const { return particles_.size(); }
+
+private:
+  std::filesystem::path folder_;
+  double interval_;
+  double next_ = 0.0;
+  PvdCollection particles_, walls_;
+};
+
+} // namespace beltsim::output
