@@ -8,6 +8,7 @@ add_library(beltsim_app STATIC
   command_registry.cc
   parameters/dem_parameters.cc
   parameters/belt_parameters.cc
+  parameters/belt_pressure_field.cc
   parameters/calibration_parameters.cc
   parameters/material_parameters.cc
   parameters/pad_parameters.cc

@@ -1,6 +1,7 @@
 #include "app/belt_command.h"
 
 #include "fem/belt_span.h"
+#include "fem/pressure_field.h"
 #include "output/atomic_file.h"
 #include "output/hdf5_file.h"
 #include "output/plot_script.h"
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
+#include <string>
 
 namespace beltsim::app {
 namespace {
@@ -30,7 +32,10 @@ void BeltCommand::parse_parameters(dealii::ParameterHandler& prm)
 
 nlohmann::json BeltCommand::run(const RunContext& context)
 {
-  const fem::BeltSpan span(belt_.span);
+  fem::BeltSpan span(belt_.span);
+  // The field is given on the undeformed top face, as the linear model takes loads.
+  if (belt_.pressure_field)
+    span.solve(fem::pressure_field_loads(span.reference_surface(), *belt_.pressure_field));
   const fem::BeltProfiles profiles = span.profiles(profile_points);
   const fem::SolverTimings& timings = span.timings();
 
@@ -39,19 +44,25 @@ nlohmann::json BeltCommand::run(const RunContext& context)
                  [](double r) { return r * degrees_per_radian; });
   const double midspan_sag = profiles.centre_sag[profile_points / 2];
   const double max_rotation = *std::max_element(rotation_deg.begin(), rotation_deg.end());
+  const Eigen::Vector3d applied = span.total_applied_load();
+  const std::string load = belt_.pressure_field
+                               ? "self-weight + pressure field " + belt_.pressure_field_file
+                               : "self-weight + line load + wing pressure";
 
-  char table[768];
+  char table[1280];
   std::snprintf(table, sizeof table,
                 "FE belt span: a = %.3f m, T = %.0f N (effective %.1f N), trough %.1f deg\n"
+                "  load: %s, vertical total %.1f N\n"
                 "  mid-span sag (centre line)   %10.3f mm\n"
                 "  max wing rotation (opening)  %10.3f deg\n"
                 "  DoFs                         %10zu\n"
                 "  assemble / factorise / solve %.3f / %.3f / %.3f s (%u factorisations)\n"
                 "  roll contacts in force       %10zu\n",
                 belt_.span.idlers.spacing, belt_.span.operation.tension, span.effective_tension(),
-                belt_.span.trough.trough_angle * degrees_per_radian, midspan_sag * 1e3,
-                max_rotation, span.n_dofs(), timings.assemble_s, timings.factorize_s,
-                timings.solve_s, timings.factorizations, span.n_active_contacts());
+                belt_.span.trough.trough_angle * degrees_per_radian, load.c_str(), -applied.z(),
+                midspan_sag * 1e3, max_rotation, span.n_dofs(), timings.assemble_s,
+                timings.factorize_s, timings.solve_s, timings.factorizations,
+                span.n_active_contacts());
   std::cout << table;
 
   span.write_vtu(context.output_dir.string(), "belt");
@@ -72,6 +83,8 @@ nlohmann::json BeltCommand::run(const RunContext& context)
       {"factorizations", timings.factorizations},
       {"effective_tension_N", span.effective_tension()},
       {"active_roll_contacts", span.n_active_contacts()},
+      {"load", load},
+      {"applied_load_N", {applied.x(), applied.y(), applied.z()}},
   };
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
   output::run_plot_script("plot_belt.py", {(context.output_dir / "belt_profiles.h5").string(),

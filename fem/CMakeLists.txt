@@ -7,6 +7,7 @@ add_library(beltsim_fem STATIC
   belt_span_output.cc
   field_sampler.cc
   idler_supports.cc
+  pressure_field.cc
   sparse_cholesky.cc
   trough_geometry.cc)
 beltsim_dealii_target(beltsim_fem)

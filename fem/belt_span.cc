@@ -491,6 +491,14 @@ const BeltSurface& BeltSpan::surface() const
   return impl_->surface;
 }
 
+BeltSurface BeltSpan::reference_surface() const
+{
+  BeltSurface reference = impl_->surface;
+  for (std::size_t i = 0; i < reference.n_vertices(); ++i)
+    reference.positions[i] = impl_->surface_sampler.reference_position(i);
+  return reference;
+}
+
 double BeltSpan::effective_tension() const
 {
   return impl_->longitudinal_prestress * impl_->section.shape().belt_width() *

@@ -70,7 +70,7 @@ struct SolverTimings
 {
   double assemble_s = 0;
   double factorize_s = 0;       // last factorisation
-  double factorize_cpu_s = 0;   // its CPU time, all threads: a loaded machine inflates the wall time
+  double factorize_cpu_s = 0;   // its CPU time, all threads; load inflates the wall time
   double solve_s = 0;           // last solve (forward/back substitution + constraints)
   double map_loads_s = 0;       // last BeltLoads -> right-hand side
   double extract_surface_s = 0; // last solution -> BeltSurface
@@ -93,6 +93,9 @@ public:
 
   // The deformed top surface of the last solve.
   const BeltSurface& surface() const;
+  // The same vertices and triangles in the reference (idler) shape: where
+  // loads given on the undeformed belt, such as a PressureField, act.
+  BeltSurface reference_surface() const;
 
   // T - m' v^2: tension seen by an axially moving belt (m' = mass per length).
   double effective_tension() const;

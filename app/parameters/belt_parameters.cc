@@ -2,6 +2,7 @@
 
 #include "app/case_parameters.h"
 #include "app/input_error.h"
+#include "app/parameters/belt_pressure_field.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -73,6 +74,10 @@ void BeltParameters::declare(dealii::ParameterHandler& prm)
   declare_quantity(prm, "wing pressure", "0", Double(0, 1e7), "Pa",
                    "Uniform normal pressure on both wings, e.g. the Krause-Hettler active "
                    "pressure of `beltsim theory`.");
+  prm.declare_entry("pressure field file", "", dealii::Patterns::Anything(),
+                    "HDF5 pressure table on the top face (layout in docs/fem.md), a path "
+                    "relative to the working directory; replaces line load and wing pressure, "
+                    "which must then be 0.  Empty: none.");
   prm.leave_subsection();
 
   prm.enter_subsection("mesh");
@@ -116,6 +121,7 @@ void BeltParameters::parse(dealii::ParameterHandler& prm)
   prm.enter_subsection("load");
   p.load.line_load = prm.get_double("line load");
   p.load.wing_pressure = prm.get_double("wing pressure");
+  pressure_field_file = prm.get("pressure field file");
   prm.leave_subsection();
 
   prm.enter_subsection("mesh");
@@ -131,6 +137,18 @@ void BeltParameters::parse(dealii::ParameterHandler& prm)
     throw InputError("belt/tension: T = " + str(p.operation.tension) + " N must exceed m' v^2 = " +
                      str(mass_per_length * p.operation.speed * p.operation.speed) +
                      " N (the belt would run slack)");
+  pressure_field.reset();
+  if (!pressure_field_file.empty()) {
+    if (p.load.line_load != 0 || p.load.wing_pressure != 0)
+      throw InputError(std::string(pressure_field_parameter) +
+                       ": the field is the material load; set load/line load and load/wing "
+                       "pressure to 0");
+    pressure_field = read_pressure_field(pressure_field_file);
+    const double h = p.material.thickness;
+    const double half_width =
+        fem::TroughCrossSection(p.trough, h).point(p.trough.belt_width() / 2, h / 2).x();
+    check_pressure_field_covers(*pressure_field, p.idlers.spacing, half_width);
+  }
   try {
     fem::orthotropic_stiffness(p.material);
   } catch (const std::invalid_argument& error) {

@@ -8,6 +8,7 @@ beltsim_test(fem_tests MPI
     belt_span_test.cc
     belt_span_trough_test.cc
     idler_supports_test.cc
+    pressure_field_test.cc
     trough_geometry_test.cc
   LIBS beltsim_fem beltsim_theory)
 
@@ -17,5 +18,6 @@ target_link_libraries(belt_span_benchmark beltsim_fem)
 beltsim_dealii_target(belt_span_benchmark)
 
 # `beltsim belt` end to end (runs the binary like tests/app/cli_test).
-beltsim_test(belt_command_test SOURCES belt_command_test.cc LIBS beltsim_run_process)
+# beltsim_output writes the pressure-field input files.
+beltsim_test(belt_command_test SOURCES belt_command_test.cc LIBS beltsim_run_process beltsim_output)
 add_dependencies(belt_command_test beltsim)

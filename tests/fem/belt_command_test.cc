@@ -1,9 +1,11 @@
-// `beltsim belt` end to end: the parameter names of issue 4, the outputs, and
-// the flat-belt string sag through the CLI.
+// `beltsim belt` end to end: the parameter names of issue 4, the outputs, the
+// flat-belt string sag through the CLI, and the HDF5 pressure-field load.
+#include "output/hdf5_file.h"
 #include "tests/app/run_beltsim.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace beltsim::test {
 namespace {
@@ -54,6 +56,79 @@ TEST(BeltCommand, SlackBeltIsAnInputError)
                                       " --output " + fresh_directory("belt_command_slack"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("belt/tension"), std::string::npos) << r.err;
+}
+
+// A pressure table in the layout of `load/pressure field file` (docs/fem.md),
+// n_x x n_y points over [0, a] x [-y_edge, y_edge], all at `pressure`.
+std::string write_uniform_field(const std::string& name, double a, double y_edge, double pressure,
+                                const std::string& x_unit = "m")
+{
+  const std::string file = fresh_directory(name) + "/field.h5";
+  const std::size_t n_x = 7, n_y = 5;
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < n_x; ++i)
+    x.push_back(a * i / (n_x - 1));
+  for (std::size_t j = 0; j < n_y; ++j)
+    y.push_back(-y_edge + 2 * y_edge * j / (n_y - 1));
+  output::Hdf5File h5(file);
+  h5.write("/pressure_field/x", x, x_unit);
+  h5.write("/pressure_field/y", y, "m");
+  h5.write("/pressure_field/pressure", std::vector<double>(n_x * n_y, pressure), n_x, n_y, "Pa");
+  h5.commit();
+  return file;
+}
+
+const std::string flat_belt = coarse + " --set 'belt/trough angle=0' --set 'load/wing pressure=0'";
+
+// On a flat belt a uniform pressure p on the top face (width B) is the line
+// load q = p B: the same total load, and the sag within 1 % (the field is
+// lumped onto the BeltSurface vertices, the line load integrated on the faces).
+TEST(BeltCommand, UniformPressureFieldSagsLikeTheLineLoad)
+{
+  const double a = 1.2, width = 0.6, q = 300;
+  const std::string field = write_uniform_field("belt_field_input", a, width / 2, q / width);
+  const ProcessResult line = run_beltsim("belt " BELTSIM_SOURCE_DIR "/cases/belt_default.prm" +
+                                         flat_belt + " --set 'load/line load=300' --output " +
+                                         fresh_directory("belt_field_line") + " --json");
+  const ProcessResult pressure =
+      run_beltsim("belt " BELTSIM_SOURCE_DIR "/cases/belt_default.prm" + flat_belt +
+                  " --set 'load/line load=0' --set 'load/pressure field file=" + field +
+                  "' --output " + fresh_directory("belt_field_pressure") + " --json");
+  ASSERT_EQ(line.exit_code, 0) << line.err;
+  ASSERT_EQ(pressure.exit_code, 0) << pressure.err;
+  const nlohmann::json l = line.summary(), p = pressure.summary();
+  const double line_z = l["applied_load_N"][2].get<double>();
+  EXPECT_NEAR(p["applied_load_N"][2].get<double>(), line_z, 1e-9 * std::abs(line_z));
+  const double sag = l["midspan_sag_m"].get<double>();
+  EXPECT_GT(sag, 0);
+  EXPECT_NEAR(p["midspan_sag_m"].get<double>(), sag, 0.01 * sag);
+}
+
+TEST(BeltCommand, BadPressureFieldIsAnInputError)
+{
+  const auto run = [](const std::string& field, const std::string& line_load) {
+    return run_beltsim("belt " BELTSIM_SOURCE_DIR "/cases/belt_default.prm" + flat_belt +
+                       " --set 'load/line load=" + line_load +
+                       "' --set 'load/pressure field file=" + field + "' --output " +
+                       fresh_directory("belt_field_bad"));
+  };
+  struct Case
+  {
+    std::string field, line_load, message;
+  };
+  const std::vector<Case> cases = {
+      {"no_such_file.h5", "0", "no HDF5 file"},
+      {write_uniform_field("belt_field_mm", 1.2, 0.3, 500, "mm"), "0", "unit 'mm'"},
+      {write_uniform_field("belt_field_short", 1.0, 0.3, 500), "0", "cover the span"},
+      {write_uniform_field("belt_field_narrow", 1.2, 0.2, 500), "0", "cover the top face"},
+      {write_uniform_field("belt_field_both", 1.2, 0.3, 500), "300", "set load/line load"},
+  };
+  for (const Case& c : cases) {
+    const ProcessResult r = run(c.field, c.line_load);
+    EXPECT_EQ(r.exit_code, 2) << c.message;
+    EXPECT_NE(r.err.find("load/pressure field file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
 }
 
 } // namespace
