@@ -3,6 +3,7 @@ beltsim_plain_library(beltsim_output SOURCES
   atomic_file.cc
   dem_snapshots.cc
   hdf5_file.cc
+  hdf5_reader.cc
   plot_script.cc
   pvd_collection.cc
   sensor_series.cc
