@@ -22,8 +22,9 @@ void DemParameters::declare(dealii::ParameterHandler& prm)
                     dealii::Patterns::Selection("hertz mindlin|linear spring dashpot"),
                     "Normal/tangential contact law.");
   prm.declare_entry("rolling model", "epsd",
-                    dealii::Patterns::Selection("none|epsd|constant torque"),
-                    "Rolling resistance: none, EPSD type C (Ai et al. 2011) or constant "
+                    dealii::Patterns::Selection("none|epsd|epsd2|constant torque"),
+                    "Rolling resistance: none, EPSD type C (Ai et al. 2011, k_r = 2.25 k_n "
+                    "mu_r^2 R*^2), LIGGGHTS's epsd2 (k_r = k_t R*^2, no damper) or constant "
                     "directional torque.");
   declare_quantity(prm, "skin", "0.001", Double(1e-7, 1), "m",
                    "Verlet list skin; about a tenth of the particle diameter.");
@@ -49,9 +50,10 @@ void DemParameters::parse(dealii::ParameterHandler& prm)
                                ? dem::ContactModelKind::hertz_mindlin
                                : dem::ContactModelKind::linear_spring_dashpot;
   const std::string rolling = prm.get("rolling model");
-  settings.rolling_model = rolling == "none"   ? dem::RollingModelKind::none
-                           : rolling == "epsd" ? dem::RollingModelKind::epsd
-                                               : dem::RollingModelKind::constant_torque;
+  settings.rolling_model = rolling == "none"    ? dem::RollingModelKind::none
+                           : rolling == "epsd"  ? dem::RollingModelKind::epsd
+                           : rolling == "epsd2" ? dem::RollingModelKind::epsd2
+                                                : dem::RollingModelKind::constant_torque;
   settings.skin = prm.get_double("skin");
   seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
   prm.leave_subsection();

@@ -46,8 +46,8 @@ inline ContactResult contact_force(const Model& model, const RollingResistance* 
   r.tangential = tangential_force(tangential_history, k.n, vt, s.kt, s.gamma_t, c.friction, fn, dt);
   r.force = (fn - f_cohesion) * k.n + r.tangential;
   if (rolling)
-    r.rolling_torque = rolling->torque(c, {k.n, k.omega_rel, fn, s.kn, k.r_eff, k.inertia_eff, dt},
-                                       rolling_history);
+    r.rolling_torque = rolling->torque(
+        c, {k.n, k.omega_rel, fn, s.kn, k.r_eff, k.inertia_eff, dt, s.kt}, rolling_history);
   else
     r.rolling_torque.setZero();
   return r;

@@ -40,6 +40,27 @@ public:
   }
 };
 
+// LIGGGHTS 3.8 `rolling_friction epsd2` (rolling_model_epsd2.h): the same elastic-plastic spring
+// as type C but with k_r = k_t R*^2 (k_t the tangential stiffness, 8 G* sqrt(R* d) for Hertz)
+// and no damper.  At mu_r = 0.3 this spring is about six times stiffer than type C's.
+class Epsd2 final : public RollingResistance
+{
+public:
+  RollingModelKind kind() const override { return RollingModelKind::epsd2; }
+  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
+  {
+    const Vec3 w = rolling_velocity(in);
+    const double kr = in.kt * in.r_eff * in.r_eff;
+    rotate_into_tangent_plane(history, in.n);
+    history -= kr * in.dt * w;
+    const double limit = c.rolling_friction * std::abs(in.normal_force) * in.r_eff;
+    const double m2 = history.squaredNorm();
+    if (m2 > limit * limit)
+      history *= limit / std::sqrt(m2);
+    return history;
+  }
+};
+
 // Constant directional torque M = -mu_r |F_n| R* omega_r / |omega_r| (type A, Ai et al. 2011).
 class ConstantTorque final : public RollingResistance
 {
@@ -64,6 +85,8 @@ std::unique_ptr<RollingResistance> make_rolling_resistance(RollingModelKind kind
     return nullptr;
   case RollingModelKind::epsd:
     return std::make_unique<Epsd>();
+  case RollingModelKind::epsd2:
+    return std::make_unique<Epsd2>();
   case RollingModelKind::constant_torque:
     return std::make_unique<ConstantTorque>();
   default:

@@ -11,6 +11,7 @@ enum class RollingModelKind
 {
   none,
   epsd,           // elastic-plastic spring-dashpot, type C (Ai et al. 2011)
+  epsd2,          // LIGGGHTS epsd2: spring k_r = k_t R*^2, no damper
   constant_torque // constant directional torque, type A
 };
 
@@ -24,6 +25,7 @@ struct RollingInput
   double r_eff;        // R*
   double inertia_eff;  // effective rolling inertia for the damper
   double dt;
+  double kt = 0.0; // tangential stiffness of the contact law at this overlap (epsd2)
 };
 
 // Rolling resistance: returns the torque on particle i (the partner gets the opposite).

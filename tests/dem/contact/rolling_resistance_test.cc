@@ -81,4 +81,36 @@ TEST(RollingResistance, ZeroMuRReproducesPureSpheresExactly)
   EXPECT_EQ(plain.particles().omega[0], epsd.particles().omega[0]);
 }
 
+TEST(RollingResistance, Epsd2SpringIsKtRSquaredAndCappedAtMuRFnR)
+{
+  // LIGGGHTS epsd2: one step of rolling rate w builds k_t R*^2 w dt; the torque never exceeds
+  // mu_r |F_n| R*.
+  const auto law = make_rolling_resistance(RollingModelKind::epsd2);
+  PairCoefficients c;
+  c.rolling_friction = 0.3;
+  RollingInput in{Vec3::UnitZ(), Vec3(2.0, 0.0, 5.0), 10.0, 1e4, 5e-3, 1e-9, 1e-5, 3e4};
+  Vec3 history = Vec3::Zero();
+  const Vec3 m = law->torque(c, in, history);
+  const double expected = -3e4 * 5e-3 * 5e-3 * 1e-5 * 2.0; // twisting (z) is not resisted
+  EXPECT_NEAR(m.x(), expected, 1e-12 * std::abs(expected));
+  EXPECT_EQ(m.z(), 0.0);
+  EXPECT_EQ(history, m);
+  for (int k = 0; k < 100000; ++k)
+    law->torque(c, in, history);
+  EXPECT_NEAR(history.norm(), 0.3 * 10.0 * 5e-3, 1e-12);
+}
+
+TEST(RollingResistance, Epsd2HoldsBelowAndRollsAboveTanThetaEqualsMuR)
+{
+  const double mu_r = 0.1;
+  DemSystem held = sphere_on_incline(RollingModelKind::epsd2, mu_r, std::atan(0.8 * mu_r));
+  const double x0 = held.particles().x[0].x();
+  held.run(60000);
+  EXPECT_LT(std::abs(held.particles().x[0].x() - x0), 2e-5);
+  const double theta = std::atan(1.5 * mu_r);
+  DemSystem rolls = sphere_on_incline(RollingModelKind::epsd2, mu_r, theta);
+  const double expected = 5.0 / 7.0 * g * (std::sin(theta) - mu_r * std::cos(theta));
+  EXPECT_NEAR(mean_acceleration(rolls, 40000), expected, 0.03 * expected);
+}
+
 } // namespace beltsim::dem
