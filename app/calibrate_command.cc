@@ -1,6 +1,7 @@
 #include "app/calibrate_command.h"
 
 #include "app/input_error.h"
+#include "calibration/heap_slope.h"
 #include "calibration/repose_calibration.h"
 #include "output/atomic_file.h"
 #include "output/plot_script.h"
@@ -98,9 +99,17 @@ nlohmann::json CalibrateCommand::run(const RunContext& context)
   std::size_t particles = 0;
   int trial_number = 0;
   const auto measure_angle = [&](double value) {
-    const auto result = measure(value);
+    ++trial_number;
+    calibration::LiftedCylinderResult result;
+    try {
+      result = measure(value);
+    } catch (const calibration::HeapTooFlat& e) {
+      std::cerr << "calibrate: trial " << trial_number << ": " << calibration_.parameter << " = "
+                << value << " failed: " << e.what() << "; the search goes on\n";
+      throw;
+    }
     particles = result.particles;
-    std::cerr << "calibrate: trial " << ++trial_number << ": " << calibration_.parameter << " = "
+    std::cerr << "calibrate: trial " << trial_number << ": " << calibration_.parameter << " = "
               << value << " -> angle of repose " << result.slope.angle * degrees_per_radian
               << " deg (" << result.particles << " particles, " << result.removed
               << " rolled away, " << result.wall_seconds << " s)\n";
@@ -123,11 +132,18 @@ nlohmann::json CalibrateCommand::run(const RunContext& context)
                 << "#   trials (" << calibration_.parameter << " -> deg):";
   nlohmann::json trials = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "value,angle_deg\n";
+  csv << "value,angle_deg,failed\n";
   for (const auto& t : result.trials) {
-    material_file << " " << t.value << " -> " << t.angle * degrees_per_radian << ";";
-    trials.push_back({{"value", t.value}, {"angle_deg", t.angle * degrees_per_radian}});
-    csv << t.value << "," << t.angle * degrees_per_radian << "\n";
+    if (t.failed)
+      material_file << " " << t.value << " -> failed (heap too flat to fit);";
+    else
+      material_file << " " << t.value << " -> " << t.angle * degrees_per_radian << ";";
+    nlohmann::json trial = {
+        {"value", t.value}, {"angle_deg", t.angle * degrees_per_radian}, {"failed", t.failed}};
+    if (t.failed)
+      trial["note"] = t.note;
+    trials.push_back(trial);
+    csv << t.value << "," << t.angle * degrees_per_radian << "," << (t.failed ? 1 : 0) << "\n";
   }
   material_file << "\n" << calibrated_material_section(result.best.value);
 

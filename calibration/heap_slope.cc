@@ -49,8 +49,8 @@ HeapSlope fit_heap_slope(const std::vector<dem::Vec3>& x, const std::vector<doub
       srt += rho[k] * profile[k];
     }
   if (n < 4 || n * srr - sr * sr <= 0.0)
-    throw std::runtime_error("heap slope: only " + std::to_string(static_cast<int>(n)) +
-                             " radial bins on the flank; the heap is too small to fit");
+    throw HeapTooFlat("heap slope: only " + std::to_string(static_cast<int>(n)) +
+                      " radial bins on the flank; the heap is too small to fit");
   const double b = (n * srt - sr * st) / (n * srr - sr * sr);
   const double a = (st - b * sr) / n;
   double squares = 0.0;

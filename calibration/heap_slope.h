@@ -4,9 +4,17 @@
 
 #include "dem/core/vec3.h"
 
+#include <stdexcept>
 #include <vector>
 
 namespace beltsim::calibration {
+
+/// The heap is too flat (or too small) for a slope fit: too few radial bins on its flank.
+class HeapTooFlat : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
 
 struct HeapSlope
 {
@@ -21,7 +29,7 @@ struct HeapSlope
 /// sectors of the highest particle top; the bins between 20% and 80% of the
 /// profile's height enter a least-squares line z = a − ρ tan(angle), which
 /// skips the rounded apex (or the plateau a short column leaves) and the toe.
-/// Throws std::runtime_error if fewer than four bins remain.
+/// Throws HeapTooFlat if fewer than four bins remain.
 HeapSlope fit_heap_slope(const std::vector<dem::Vec3>& x, const std::vector<double>& radius,
                          const dem::Vec3& axis, double floor_z, double bin_width, int sectors = 8);
 

@@ -1,5 +1,7 @@
 #include "calibration/repose_calibration.h"
 
+#include "calibration/heap_slope.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,9 +25,17 @@ ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, doubl
                                         : 0.0;
   };
   const auto run = [&](double value) {
-    const ReposeTrial trial{value, measure(value)};
+    ReposeTrial trial{value, 0.0};
+    try {
+      trial.angle = measure(value);
+    } catch (const HeapTooFlat& e) {
+      trial.failed = true;
+      trial.note = e.what();
+    }
     result.trials.push_back(trial);
-    if (result.trials.size() == 1 || miss(trial) < miss(result.best))
+    // A failed trial replaces no measured one: its angle is only a lower bound.
+    if (result.trials.size() == 1 ||
+        (!trial.failed && (result.best.failed || miss(trial) < miss(result.best))))
       result.best = trial;
     return trial;
   };
@@ -49,7 +59,9 @@ ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, doubl
     if (too_flat ? end.angle < aim : end.angle > aim) {
       std::ostringstream m;
       m << "the target range cannot be reached inside [" << lower << ", " << upper
-        << "]: the bound gives " << end.angle * 180 / std::numbers::pi << " deg";
+        << "]: the bound gives "
+        << (end.failed ? "a heap too flat to fit"
+                       : std::to_string(end.angle * 180 / std::numbers::pi) + " deg");
       return finish(false, m.str());
     }
     (too_flat ? high : low) = end;

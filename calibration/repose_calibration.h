@@ -17,8 +17,10 @@ struct ReposeTarget
 
 struct ReposeTrial
 {
-  double value; ///< the parameter tried
-  double angle; ///< angle of repose reached [rad]
+  double value;        ///< the parameter tried
+  double angle;        ///< angle of repose reached [rad]; 0 for a failed trial
+  bool failed = false; ///< the heap could not be fitted (too flat); counts as below the range
+  std::string note;    ///< why it failed
 };
 
 struct ReposeCalibrationResult
@@ -29,7 +31,9 @@ struct ReposeCalibrationResult
   std::string message;
 };
 
-/// `measure(value)` runs one angle-of-repose test and returns the angle [rad].
+/// `measure(value)` runs one angle-of-repose test and returns the angle [rad].  If it throws
+/// HeapTooFlat, the trial is recorded as failed with angle 0 (flatter than any fit reads) and
+/// the search goes on.
 /// The search starts at `start`, stays inside [lower, upper] and stops after
 /// `max_trials` tests.
 ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, double start,
