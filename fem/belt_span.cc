@@ -525,6 +525,16 @@ Eigen::Vector3d BeltSpan::midsurface_displacement(double x, double s) const
   return impl_->make_sampler({{x, s, 0.0}}).displacement(0, impl_->solution.begin());
 }
 
+double BeltSpan::chord_rotation(double x, double s0, double s1) const
+{
+  const FieldSampler sampler = impl_->make_sampler({{x, s0, 0.0}, {x, s1, 0.0}});
+  const double* u = impl_->solution.begin();
+  const Eigen::Vector3d d0 = sampler.reference_position(1) - sampler.reference_position(0);
+  const Eigen::Vector3d d1 = d0 + sampler.displacement(1, u) - sampler.displacement(0, u);
+  const double side = s1 > s0 ? 1.0 : -1.0; // the left wing mirrored onto the right
+  return std::atan2(d0.z(), side * d0.y()) - std::atan2(d1.z(), side * d1.y());
+}
+
 Eigen::Vector3d BeltSpan::displacement_at(const Eigen::Vector3d& point) const
 {
   Vector<double> value(3);

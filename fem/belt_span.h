@@ -106,6 +106,10 @@ public:
   BeltProfiles profiles(unsigned int n_points) const;
   // Displacement at the mid-surface point (x, s) (s: arc length from the centre line).
   Eigen::Vector3d midsurface_displacement(double x, double s) const;
+  // Rotation (rad) of the mid-surface chord from s0 out to s1 at x, > 0 when it
+  // turns flatter, as a wing does when the trough opens: fold -> edge is the
+  // opening of profiles(); a short chord is the local slope change there.
+  double chord_rotation(double x, double s0, double s1) const;
   // Displacement at a physical point, by deal.II point location (slow; for checks).
   Eigen::Vector3d displacement_at(const Eigen::Vector3d& point) const;
 

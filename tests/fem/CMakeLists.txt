@@ -16,6 +16,10 @@ beltsim_test(fem_tests MPI
 add_executable(belt_span_benchmark EXCLUDE_FROM_ALL belt_span_benchmark.cc)
 target_link_libraries(belt_span_benchmark beltsim_fem)
 beltsim_dealii_target(belt_span_benchmark)
+# The wing-rotation study of docs/fem.md, also on request only.
+add_executable(belt_wing_rotation_study EXCLUDE_FROM_ALL belt_wing_rotation_study.cc)
+target_link_libraries(belt_wing_rotation_study beltsim_fem)
+beltsim_dealii_target(belt_wing_rotation_study)
 
 # `beltsim belt` end to end (runs the binary like tests/app/cli_test).
 # beltsim_output writes the pressure-field input files.

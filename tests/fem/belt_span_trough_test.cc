@@ -76,22 +76,6 @@ BeltSpanParameters with_transverse_modulus(double modulus)
   return p;
 }
 
-// Rotation (rad, > 0 opening) of the right wing's mid-surface chord from s0 to
-// s1 at mid-span: over the whole wing it is the trough opening of profiles();
-// over a short piece at the fold or at the edge it is the local slope there.
-double chord_rotation(const BeltSpan& span, double s0, double s1)
-{
-  const BeltSpanParameters& p = span.parameters();
-  const TroughCrossSection section(p.trough, p.material.thickness);
-  const double x = p.idlers.spacing / 2;
-  const auto deformed = [&](double s) {
-    const Eigen::Vector3d u = span.midsurface_displacement(x, s);
-    return Eigen::Vector2d(section.point(s, 0) + Eigen::Vector2d(u.y(), u.z()));
-  };
-  const Eigen::Vector2d d = deformed(s1) - deformed(s0);
-  return p.trough.trough_angle - std::atan2(d.y(), d.x());
-}
-
 // While the belt is stiff enough across to carry the wing as a plate turning
 // about the fold, a softer belt lets the wing turn further.  The bending
 // length l = (D a^2 / (pi^2 sigma0 h))^(1/4), D = E_trans h^3 / (12 (1 - nu^2)),
@@ -117,9 +101,10 @@ TEST(TroughedBelt, BelowThePlateRangeTheWingBendsInsteadOfTurning)
   double fold_slope = 0, edge_slope = 0, opening = 0;
   for (const double modulus : {400e6, 50e6, 10e6, 2e6}) {
     const BeltSpan span(with_transverse_modulus(modulus));
-    const double fold = chord_rotation(span, c, c + piece);
-    const double edge = chord_rotation(span, e - piece, e);
-    const double whole = chord_rotation(span, c, e);
+    const double x = span.parameters().idlers.spacing / 2;
+    const double fold = span.chord_rotation(x, c, c + piece);
+    const double edge = span.chord_rotation(x, e - piece, e);
+    const double whole = span.chord_rotation(x, c, e);
     if (modulus < 400e6) {
       EXPECT_GT(fold, 1.2 * fold_slope) << "E_trans = " << modulus;
       if (modulus < 50e6) {
