@@ -129,20 +129,37 @@ void VerletList::apply_pending(const ParticleStore& p)
 {
   if (pending_.empty())
     return;
+  // pending_ is sorted by (smaller id, larger id): index its runs by the smaller id, so that a
+  // listed pair finds its history among the few entries of one particle instead of by a binary
+  // search over all of them.
+  const std::int64_t id_lo = key(pending_.front().a, pending_.front().b).first,
+                     id_hi = key(pending_.back().a, pending_.back().b).first;
+  std::vector<std::size_t> run(static_cast<std::size_t>(id_hi - id_lo) + 2, 0);
+  for (const Entry& e : pending_)
+    ++run[static_cast<std::size_t>(key(e.a, e.b).first - id_lo) + 1];
+  for (std::size_t k = 1; k < run.size(); ++k)
+    run[k] += run[k - 1];
+
   const std::size_t rows = n_rows();
 #pragma omp parallel for schedule(static) num_threads(threads_for(rows))
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
       const std::int64_t a = p.id[i], b = p.id[partner_[k]];
-      const Entry probe{a, b, {}};
-      auto it = std::lower_bound(pending_.begin(), pending_.end(), probe, entry_less);
-      if (it == pending_.end() || key(it->a, it->b) != key(a, b))
+      const auto [lo, hi] = key(a, b);
+      if (lo < id_lo || lo > id_hi)
         continue;
-      // Listed the other way round, the history changes sign.
-      const double sign = it->a == a ? 1.0 : -1.0;
-      tangential_[k] = sign * it->h.tangential;
-      rolling_[k] = sign * it->h.rolling;
-      touching_[k] = it->h.touching;
+      const std::size_t first = run[lo - id_lo], last = run[lo - id_lo + 1];
+      for (std::size_t m = first; m < last; ++m) {
+        const Entry& e = pending_[m];
+        if (key(e.a, e.b).second != hi)
+          continue;
+        // Listed the other way round, the history changes sign.
+        const double sign = e.a == a ? 1.0 : -1.0;
+        tangential_[k] = sign * e.h.tangential;
+        rolling_[k] = sign * e.h.rolling;
+        touching_[k] = e.h.touching;
+        break;
+      }
     }
   pending_.clear();
 }

@@ -4,6 +4,7 @@
 #include "dem/system/wall_contacts.h"
 #include "dem/walls/wall_set.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct SensorContext
   const ParticleStore& particles;
   const WallSet& walls;
   const std::vector<WallContactRecord>& wall_contacts; // slots per particle, see wall_contacts.h
+  // The slots of wall_contacts that hold a contact this step, in particle order: several
+  // sensors walk them, and they are far fewer than particles x slots.
+  const std::vector<std::uint32_t>& wall_contact_slots;
   std::size_t pair_contacts;
   std::size_t wall_contact_count;
 };
@@ -43,10 +47,8 @@ public:
 template <class F>
 void for_each_wall_contact(const SensorContext& c, F&& f)
 {
-  const std::size_t n = c.particles.n_owned();
-  for (std::size_t i = 0; i < n; ++i)
-    for (int s = 0; s < c.particles.wall_contact_count[i]; ++s)
-      f(c.wall_contacts[i * ParticleStore::max_wall_contacts + s]);
+  for (std::uint32_t slot : c.wall_contact_slots)
+    f(c.wall_contacts[slot]);
 }
 
 // The reference-frame position of a contact (mesh walls: on the unmoved, undeformed mesh, so a

@@ -253,7 +253,13 @@ void DemSystem::record_sensors()
 {
   if (sensors_.empty())
     return;
-  const SensorContext c{time_,          s_.time_step,       p_, walls_, records_,
+  wall_contact_slots_.clear();
+  for (std::size_t i = 0; i < p_.n_owned(); ++i)
+    for (int s = 0; s < p_.wall_contact_count[i]; ++s)
+      wall_contact_slots_.push_back(
+          static_cast<std::uint32_t>(i * ParticleStore::max_wall_contacts + s));
+  const SensorContext c{time_,          s_.time_step,       p_,
+                        walls_,         records_,           wall_contact_slots_,
                         pair_contacts_, wall_contact_count_};
   for (auto& s : sensors_)
     s->record(c);

@@ -106,6 +106,7 @@ private:
   VerletList list_;
   ForceBuffers buffers_;
   std::vector<WallContactRecord> records_;
+  std::vector<std::uint32_t> wall_contact_slots_; // for the sensors, see SensorContext
 
   double time_ = 0.0;
   long steps_ = 0;
