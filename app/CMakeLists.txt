@@ -13,6 +13,7 @@ add_library(beltsim_app STATIC
   parameters/material_parameters.cc
   parameters/pad_parameters.cc
   parameters/rig_parameters.cc
+  parameters/snapshot_parameters.cc
   parameters/trough_parameters.cc
   rig_command.cc
   theory_command.cc)

@@ -1,10 +1,13 @@
 #include "app/rig_command.h"
 
 #include "app/input_error.h"
+#include "dem/sensors/contact_monitor.h"
 #include "dem/system/restart.h"
 #include "output/atomic_file.h"
+#include "output/dem_snapshots.h"
 #include "output/hdf5_file.h"
 #include "output/plot_script.h"
+#include "output/sensor_series.h"
 #include "rig/interrupt.h"
 #include "theory/krause_hettler_wedge.h"
 
@@ -35,6 +38,7 @@ void RigCommand::declare_parameters(dealii::ParameterHandler& prm) const
   PadParameters::declare(prm);
   RigParameters::declare(prm);
   DemParameters::declare(prm);
+  SnapshotParameters::declare(prm);
 }
 
 void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
@@ -43,6 +47,7 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   material_.parse(prm);
   pads_.parse(prm);
   dem_.parse(prm);
+  snapshots_.parse(prm);
   rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
              pads_.length);
   rig_.settings.fill.seed = dem_.seed;
@@ -75,6 +80,11 @@ nlohmann::json RigCommand::run(const RunContext& context)
   rig::InterruptGuard interrupt;
   rig::RigSimulation sim(rig_.settings, dem_.settings, materials, *sizes, rig_.make_motion(),
                          &std::cerr);
+  if (snapshots_.snapshot_interval > 0.0)
+    sim.dem().add_sensor(
+        std::make_unique<output::DemSnapshots>(context.output_dir, snapshots_.snapshot_interval));
+  monitor_ =
+      &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
   std::cerr << "rig: " << material_.name << ", " << threads << " threads\n";
   const bool filled = sim.fill();
   std::cerr << "rig: " << sim.dem().check_time_step().message << "\n";
@@ -204,6 +214,8 @@ void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulati
   }
   h5.write("/motion/phase", phase, "cycle");
   h5.write("/motion/side_angle", angle, "deg");
+  if (monitor_)
+    output::write_sensor_series(h5, "/dem", *monitor_); // this run's part, fill included
   h5.set_attribute("/", "material", material_.name);
   h5.commit();
 

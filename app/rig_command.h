@@ -7,7 +7,9 @@
 #include "app/parameters/material_parameters.h"
 #include "app/parameters/pad_parameters.h"
 #include "app/parameters/rig_parameters.h"
+#include "app/parameters/snapshot_parameters.h"
 #include "app/parameters/trough_parameters.h"
+#include "dem/sensors/contact_monitor.h"
 #include "rig/rig_results.h"
 
 namespace beltsim::app {
@@ -33,6 +35,8 @@ private:
   PadParameters pads_{};
   RigParameters rig_{};
   DemParameters dem_{};
+  SnapshotParameters snapshots_{};
+  const dem::ContactMonitor* monitor_ = nullptr;                // set by run()
   double kh_active_pressure_ = 0.0, kh_passive_pressure_ = 0.0; // [Pa]
 };
 
