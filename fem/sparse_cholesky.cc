@@ -2,11 +2,67 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
+#include <SuiteSparse_config.h>
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
+#include <sys/mman.h>
 #include <utility>
 
 namespace beltsim::fem {
+namespace {
+
+// CHOLMOD's large blocks (the factor of the default mesh is about 100 MB) on
+// transparent huge pages: first touching them in 4 KB pages costs more than
+// the factorisation's flops on this VM (about 140 000 page faults, 2 s of
+// system time).  Debian's default THP mode, `madvise`, needs the hint.
+void advise_huge_pages(void* block, std::size_t bytes)
+{
+  constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
+  if (!block || bytes < 4 * huge_page)
+    return;
+  const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (start + huge_page - 1) & ~(huge_page - 1);
+  const std::uintptr_t end = (start + bytes) & ~(huge_page - 1);
+  if (end > begin)
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+void* malloc_on_huge_pages(std::size_t bytes)
+{
+  void* block = std::malloc(bytes);
+  advise_huge_pages(block, bytes);
+  return block;
+}
+
+void* calloc_on_huge_pages(std::size_t count, std::size_t size)
+{
+  void* block = std::calloc(count, size);
+  advise_huge_pages(block, count * size);
+  return block;
+}
+
+void* realloc_on_huge_pages(void* old_block, std::size_t bytes)
+{
+  void* block = std::realloc(old_block, bytes);
+  advise_huge_pages(block, bytes);
+  return block;
+}
+
+// SuiteSparse's allocator hooks are process-wide; set them once.
+void use_huge_pages_in_suitesparse()
+{
+  static std::once_flag once;
+  std::call_once(once, [] {
+    SuiteSparse_config.malloc_func = malloc_on_huge_pages;
+    SuiteSparse_config.calloc_func = calloc_on_huge_pages;
+    SuiteSparse_config.realloc_func = realloc_on_huge_pages;
+  });
+}
+
+} // namespace
 
 struct SparseCholesky::Factor
 {
@@ -16,7 +72,11 @@ struct SparseCholesky::Factor
   std::size_t n = 0;
 };
 
-SparseCholesky::SparseCholesky() : factor_(std::make_unique<Factor>()) {}
+SparseCholesky::SparseCholesky()
+{
+  use_huge_pages_in_suitesparse(); // before CHOLMOD allocates anything
+  factor_ = std::make_unique<Factor>();
+}
 
 SparseCholesky::~SparseCholesky() = default;
 
