@@ -94,8 +94,7 @@ void DemSystem::step()
   update_neighbours();
   compute_contact_forces();
   apply_wall_forces();
-  apply_body_forces();
-  integrate();
+  integrate(); // adds the body forces first
   record_sensors();
   ++steps_;
   if (steps_since_sort_ >= 0)
@@ -246,7 +245,7 @@ void DemSystem::apply_body_forces()
 
 void DemSystem::integrate()
 {
-  velocity_verlet_second_half(p_, s_.time_step, s_.integrate_rotation);
+  velocity_verlet_second_half(p_, s_.time_step, s_.integrate_rotation, s_.gravity);
 }
 
 void DemSystem::record_sensors()

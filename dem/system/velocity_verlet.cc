@@ -26,12 +26,14 @@ void velocity_verlet_first_half(ParticleStore& p, double dt, bool rotate)
   }
 }
 
-void velocity_verlet_second_half(ParticleStore& p, double dt, bool rotate)
+void velocity_verlet_second_half(ParticleStore& p, double dt, bool rotate, const Vec3& gravity)
 {
   const std::size_t n = p.n_owned();
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.force[i] += p.mass[i] * gravity;
     kick(p, i, 0.5 * dt, rotate);
+  }
 }
 
 } // namespace beltsim::dem

@@ -15,7 +15,7 @@ TEST(VelocityVerlet, FreeFlightIsExact)
   p.force[0] = Vec3(0, 0, -p.mass[0] * 10.0);
   for (int k = 0; k < 100; ++k) {
     velocity_verlet_first_half(p, 1e-3, true);
-    velocity_verlet_second_half(p, 1e-3, true);
+    velocity_verlet_second_half(p, 1e-3, true, Vec3::Zero());
   }
   // x = v0 t + g t^2 / 2 is reproduced exactly by velocity Verlet under constant force.
   EXPECT_NEAR(p.x[0].z(), 3 * 0.1 - 5.0 * 0.01, 1e-12);
