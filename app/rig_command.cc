@@ -2,7 +2,6 @@
 
 #include "app/input_error.h"
 #include "dem/sensors/contact_monitor.h"
-#include "dem/system/restart.h"
 #include "output/atomic_file.h"
 #include "output/dem_snapshots.h"
 #include "output/hdf5_file.h"
@@ -14,8 +13,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 namespace beltsim::app {
 namespace {
@@ -51,23 +52,27 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
              pads_.length);
   rig_.settings.fill.seed = dem_.seed;
-  // The wedge of the same material on the same side, as `beltsim theory` computes it.
-  using namespace theory;
   try {
-    const KrauseHettlerWedge wedge(
-        {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
-        {material_.internal_friction_angle, material_.wall_friction_angle,
-         material_.surcharge_angle, material_.bulk_density});
-    const auto pressure = [&](EarthPressureState state) {
-      return pad_normal_load(wedge.solve_closed_form(state).thrust, material_.wall_friction_angle,
-                             pads_.length, trough_.loaded_wing_length)
-          .normal_pressure;
-    };
-    kh_active_pressure_ = pressure(EarthPressureState::active);
-    kh_passive_pressure_ = pressure(EarthPressureState::passive);
+    std::tie(kh_active_pressure_, kh_passive_pressure_) = kh_pressures(material_.bulk_density);
   } catch (const std::invalid_argument& error) {
     throw InputError("trough/material: " + std::string(error.what()));
   }
+}
+
+std::pair<double, double> RigCommand::kh_pressures(double bulk_density) const
+{
+  // The wedge of the same material on the same side, as `beltsim theory` computes it.
+  using namespace theory;
+  const KrauseHettlerWedge wedge(
+      {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
+      {material_.internal_friction_angle, material_.wall_friction_angle, material_.surcharge_angle,
+       bulk_density});
+  const auto pressure = [&](EarthPressureState state) {
+    return pad_normal_load(wedge.solve_closed_form(state).thrust, material_.wall_friction_angle,
+                           pads_.length, trough_.loaded_wing_length)
+        .normal_pressure;
+  };
+  return {pressure(EarthPressureState::active), pressure(EarthPressureState::passive)};
 }
 
 nlohmann::json RigCommand::run(const RunContext& context)
@@ -86,30 +91,45 @@ nlohmann::json RigCommand::run(const RunContext& context)
   monitor_ =
       &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
   std::cerr << "rig: " << material_.name << ", " << threads << " threads\n";
-  const bool filled = sim.fill();
+  const auto write_restart = [&] {
+    std::ostringstream state(std::ios::binary);
+    sim.write_restart(state);
+    output::write_file_atomically(context.output_dir / "restart.bin", state.str());
+  };
+  bool filled = true;
+  if (rig_.restart_file.empty()) {
+    filled = sim.fill();
+  } else {
+    std::ifstream in(rig_.restart_file, std::ios::binary);
+    if (!in)
+      throw InputError("restart/file: cannot open '" + rig_.restart_file + "'");
+    sim.read_restart(in);
+    std::cerr << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
+              << " s, cycle " << sim.cycles_run() << "\n";
+  }
   std::cerr << "rig: " << sim.dem().check_time_step().message << "\n";
   const rig::FillReport& fill = sim.fill_report();
   std::cerr << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
             << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
-            << " kg, bulk density " << fill.bulk_density << " kg/m^3, " << sim.fill_seconds()
-            << " s\n";
+            << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
+            << fill.kinetic_energy << " J, " << sim.fill_seconds() << " s\n";
+  sim.set_checkpoint(rig_.checkpoint_cycles, write_restart);
+  const double cycles_before = sim.cycles_run();
   const bool finished = filled && sim.oscillate();
-  if (!finished) {
+  if (!finished)
     std::cerr << "rig: interrupted; writing what was measured and restart.bin\n";
-    std::ostringstream state(std::ios::binary);
-    dem::write_restart(sim.dem(), state);
-    output::write_file_atomically(context.output_dir / "restart.bin", state.str());
-  }
+  write_restart(); // to continue or extend the run (restart/file)
   if (!filled)
-    throw std::runtime_error("rig: interrupted while filling; restart.bin holds the state");
+    throw std::runtime_error("rig: interrupted while filling; restart.bin holds the DEM state, "
+                             "but a fill cannot be continued");
 
   const rig::RigResults results = rig::analyse_rig(sim);
   const rig::ProfileSummary& open = results.profile.open_summary;
   const rig::ProfileSummary& closed = results.profile.closed_summary;
-  const double cycle_seconds = sim.oscillation_seconds() /
-                               (sim.dem().time() - sim.oscillation_start()) /
-                               sim.motion().frequency();
+  const double cycles_now = sim.cycles_run() - cycles_before;
+  const double cycle_seconds = cycles_now > 0.0 ? sim.oscillation_seconds() / cycles_now : 0.0;
 
+  const auto kh_dem = kh_pressures(fill.bulk_density);
   nlohmann::json pads = nlohmann::json::object();
   for (const rig::PadResult& p : results.pads)
     pads[key(p.name)] = {{"open_mean_Pa", p.open_mean},
@@ -124,6 +144,8 @@ nlohmann::json RigCommand::run(const RunContext& context)
       {"particles_generated", fill.generated},
       {"particles_spilled", fill.lost},
       {"cycles_used", results.cycles_used},
+      {"cycles_run", sim.cycles_run()},
+      {"restarted_from", rig_.restart_file},
       {"open_max_pressure_Pa", open.max_pressure},
       {"closed_max_pressure_Pa", closed.max_pressure},
       {"open_mean_pressure_Pa", open.mean_pressure},
@@ -133,6 +155,12 @@ nlohmann::json RigCommand::run(const RunContext& context)
       {"closed_peak_fraction", closed.peak_fraction},
       {"kh_active_pressure_Pa", kh_active_pressure_},
       {"kh_passive_pressure_Pa", kh_passive_pressure_},
+      {"kh_bulk_density", material_.bulk_density},
+      // The same wedge with the bulk density the DEM fill reached: theory and DEM then carry
+      // the same mass per trough length (docs/validation.md).
+      {"kh_active_pressure_dem_density_Pa", kh_dem.first},
+      {"kh_passive_pressure_dem_density_Pa", kh_dem.second},
+      {"fill_kinetic_energy_J", fill.kinetic_energy},
       {"profile_distance_m", results.profile.distance},
       {"open_profile_Pa", results.profile.open},
       {"closed_profile_Pa", results.profile.closed},
@@ -151,8 +179,10 @@ nlohmann::json RigCommand::run(const RunContext& context)
                   p.closed_mean);
     std::fputs(line, stdout);
   }
-  std::printf("  %-14s %12.0f %12.0f   (Krause-Hettler active / passive)\n", "KH wedge",
-              kh_active_pressure_, kh_passive_pressure_);
+  std::printf("  %-14s %12.0f %12.0f   (Krause-Hettler active / passive, %.0f kg/m^3)\n",
+              "KH wedge", kh_active_pressure_, kh_passive_pressure_, material_.bulk_density);
+  std::printf("  %-14s %12.0f %12.0f   (the same at the DEM's %.0f kg/m^3)\n", "KH wedge",
+              kh_dem.first, kh_dem.second, fill.bulk_density);
   std::printf("  profile mean   %12.0f %12.0f\n  profile max    %12.0f %12.0f\n",
               open.mean_pressure, closed.mean_pressure, open.max_pressure, closed.max_pressure);
   std::printf("  closed peak at %.3f m from the junction (%.0f %% of the loaded side)\n",
@@ -174,6 +204,7 @@ void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulati
   const auto& dir = context.output_dir;
   // Pad pressure time series: CSV and HDF5.
   std::ostringstream csv;
+  csv.precision(std::numeric_limits<double>::max_digits10); // the samples as computed
   csv << "time_s";
   for (const rig::PadResult& p : results.pads)
     csv << "," << key(p.name) << "_Pa";

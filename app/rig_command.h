@@ -12,6 +12,8 @@
 #include "dem/sensors/contact_monitor.h"
 #include "rig/rig_results.h"
 
+#include <utility>
+
 namespace beltsim::app {
 
 class RigCommand : public Command
@@ -36,8 +38,11 @@ private:
   RigParameters rig_{};
   DemParameters dem_{};
   SnapshotParameters snapshots_{};
-  const dem::ContactMonitor* monitor_ = nullptr;                // set by run()
-  double kh_active_pressure_ = 0.0, kh_passive_pressure_ = 0.0; // [Pa]
+  const dem::ContactMonitor* monitor_ = nullptr; // set by run()
+  // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
+  std::pair<double, double> kh_pressures(double bulk_density) const;
+
+  double kh_active_pressure_ = 0.0, kh_passive_pressure_ = 0.0; // [Pa] at material/bulk density
 };
 
 } // namespace beltsim::app

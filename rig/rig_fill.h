@@ -11,11 +11,22 @@
 
 namespace beltsim::rig {
 
+enum class FillMethod
+{
+  lattice, // jittered cubic lattice below overfill × the target surface
+  pour     // random non-overlapping positions up to pour_height, as LIGGGHTS's insert/pack
+};
+
 struct FillSettings
 {
-  // Particles are generated on a lattice below `overfill` times the target surface height, so
-  // that the settled bed (denser than the lattice) still reaches the target surface everywhere.
+  FillMethod method = FillMethod::pour;
+  // Lattice: particles are generated below `overfill` times the target surface height, so that
+  // the settled bed (denser than the lattice) still reaches the target surface everywhere.
   double overfill = 1.5;
+  // Pour: random sequential insertion inside the trough's cross-section (continued upwards)
+  // between z = 0 and pour_height, aiming at this solid fraction; they rain into the trough.
+  double pour_height = 0.25;  // [m]
+  double pour_fraction = 0.4; // [-]
   double settle_time = 0.5;   // [s] first settling
   double resettle_time = 0.3; // [s] settling after shaping
   std::uint64_t seed = 1;

@@ -41,8 +41,9 @@ RigResults analyse_rig(const RigSimulation& sim, int phase_bins)
   const double interval = s.pads.sample_interval;
   RigResults out;
   // Each sample is the mean over the interval that ends at its time stamp.
-  for (const RigPad& pad : sim.pads()) {
-    const dem::TimeSeries& series = pad.sensor->pressure();
+  for (std::size_t k = 0; k < sim.pads().size(); ++k) {
+    const RigPad& pad = sim.pads()[k];
+    const dem::TimeSeries series = sim.pad_series(k);
     std::vector<double> mid(series.time);
     for (double& t : mid)
       t -= 0.5 * interval;
@@ -65,13 +66,11 @@ RigResults analyse_rig(const RigSimulation& sim, int phase_bins)
   out.cycles_used = out.pads.empty() ? 0 : out.pads.front().trace.cycles;
 
   ProfileResult& p = out.profile;
-  const dem::LoadProfile& left = *sim.profile(Side::left);
-  const dem::LoadProfile& right = *sim.profile(Side::right);
-  p.distance = left.bin_centres();
-  p.left_closed = left.pressure(0);
-  p.left_open = left.pressure(1);
-  p.right_closed = right.pressure(0);
-  p.right_open = right.pressure(1);
+  p.distance = sim.profile(Side::left)->bin_centres();
+  p.left_closed = sim.profile_pressure(Side::left, 0);
+  p.left_open = sim.profile_pressure(Side::left, 1);
+  p.right_closed = sim.profile_pressure(Side::right, 0);
+  p.right_open = sim.profile_pressure(Side::right, 1);
   p.open = mean_of(p.left_open, p.right_open);
   p.closed = mean_of(p.left_closed, p.right_closed);
   const double L = s.geometry.loaded_side_length;

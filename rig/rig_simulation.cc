@@ -1,11 +1,47 @@
 #include "rig/rig_simulation.h"
 
+#include "dem/system/restart.h"
 #include "rig/interrupt.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
 
 namespace beltsim::rig {
 namespace {
+
+constexpr char restart_magic[] = "beltsim rig restart 1";
+
+template <class T>
+void put(std::ostream& out, const T& v)
+{
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+T get(std::istream& in)
+{
+  T v;
+  if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
+    throw std::runtime_error("rig restart file truncated");
+  return v;
+}
+void put_doubles(std::ostream& out, const std::vector<double>& v)
+{
+  put<std::uint64_t>(out, v.size());
+  out.write(reinterpret_cast<const char*>(v.data()),
+            static_cast<std::streamsize>(v.size() * sizeof(double)));
+}
+std::vector<double> get_doubles(std::istream& in)
+{
+  std::vector<double> v(get<std::uint64_t>(in));
+  if (!in.read(reinterpret_cast<char*>(v.data()),
+               static_cast<std::streamsize>(v.size() * sizeof(double))))
+    throw std::runtime_error("rig restart file truncated");
+  return v;
+}
 
 // Total steps of fill and oscillation, for the ETA.
 long planned_steps(const RigSettings& s, double dt, double frequency)
@@ -139,19 +175,153 @@ void RigSimulation::add_sensors()
   }
 }
 
+void RigSimulation::start_motion()
+{
+  add_sensors();
+  left_ = std::make_unique<SideKinematics>(s_.geometry, Side::left, *motion_, t_start_);
+  right_ = std::make_unique<SideKinematics>(s_.geometry, Side::right, *motion_, t_start_);
+  moving_ = true;
+}
+
 bool RigSimulation::oscillate()
 {
   progress_.set_stage("oscillation");
   const double start = progress_.elapsed_seconds();
-  t_start_ = dem_.time();
-  add_sensors();
-  left_ = std::make_unique<SideKinematics>(s_.geometry, Side::left, *motion_, t_start_);
-  right_ = std::make_unique<SideKinematics>(s_.geometry, Side::right, *motion_, t_start_);
-  const long steps =
-      std::lround(s_.measurement.cycles / motion_->frequency() / dem_.settings().time_step);
-  const bool finished = advance(steps);
+  if (!moving_) {
+    t_start_ = dem_.time();
+    step_start_ = dem_.step_count();
+    start_motion();
+  }
+  const double f = motion_->frequency(), dt = dem_.settings().time_step;
+  const long total = std::lround(s_.measurement.cycles / f / dt);
+  const long chunk = checkpoint_cycles_ > 0 ? std::lround(checkpoint_cycles_ / f / dt) : total;
+  bool finished = true;
+  for (long done = dem_.step_count() - step_start_; finished && done < total;) {
+    const long next = std::min(total, (done / chunk + 1) * chunk);
+    finished = advance(next - done);
+    done = dem_.step_count() - step_start_;
+    if (finished && done < total && done % chunk == 0 && checkpoint_)
+      checkpoint_();
+  }
   oscillation_seconds_ = progress_.elapsed_seconds() - start;
   return finished;
+}
+
+void RigSimulation::set_checkpoint(int cycles, std::function<void()> write)
+{
+  checkpoint_cycles_ = cycles;
+  checkpoint_ = std::move(write);
+}
+
+double RigSimulation::cycles_run() const
+{
+  if (!moving_)
+    return 0.0;
+  return (dem_.step_count() - step_start_) * dem_.settings().time_step * motion_->frequency();
+}
+
+dem::TimeSeries RigSimulation::pad_series(std::size_t k) const
+{
+  dem::TimeSeries s = pads_.at(k).sensor->pressure();
+  if (k < prior_pads_.size()) {
+    const dem::TimeSeries& p = prior_pads_[k];
+    s.time.insert(s.time.begin(), p.time.begin(), p.time.end());
+    s.value.insert(s.value.begin(), p.value.begin(), p.value.end());
+  }
+  return s;
+}
+
+std::vector<double> RigSimulation::profile_pressure(Side side, std::size_t w) const
+{
+  const dem::LoadProfile& l = *profiles_[static_cast<int>(side)];
+  const Accumulated& prior = prior_profiles_[static_cast<int>(side)][w];
+  if (prior.time == 0.0)
+    return l.pressure(w);
+  const double area = l.settings().bin_width * l.settings().lateral_width;
+  const double t = l.accumulated_time(w);
+  std::vector<double> p = l.pressure(w);
+  for (std::size_t b = 0; b < p.size(); ++b)
+    p[b] = (prior.force_time.at(b) + p[b] * t * area) / ((prior.time + t) * area);
+  return p;
+}
+
+void RigSimulation::write_restart(std::ostream& out)
+{
+  out.write(restart_magic, sizeof restart_magic);
+  put<std::uint8_t>(out, moving_ ? 1 : 0);
+  put(out, t_start_);
+  put<std::int64_t>(out, step_start_);
+  put<std::uint64_t>(out, fill_.generated);
+  put<std::uint64_t>(out, fill_.removed_by_shaping);
+  put<std::uint64_t>(out, fill_.lost);
+  put<std::uint64_t>(out, fill_.particles);
+  put(out, fill_.mass);
+  put(out, fill_.bulk_density);
+  put(out, fill_.kinetic_energy);
+  put<std::uint64_t>(out, pads_.size());
+  for (std::size_t k = 0; k < pads_.size(); ++k) {
+    const dem::TimeSeries s = pad_series(k);
+    put_doubles(out, s.time);
+    put_doubles(out, s.value);
+  }
+  for (Side side : both_sides)
+    for (std::size_t w = 0; w < 2; ++w) {
+      if (!moving_) {
+        put(out, 0.0);
+        put_doubles(out, {});
+        continue;
+      }
+      const dem::LoadProfile& l = *profiles_[static_cast<int>(side)];
+      const Accumulated& prior = prior_profiles_[static_cast<int>(side)][w];
+      const double area = l.settings().bin_width * l.settings().lateral_width;
+      const double t = l.accumulated_time(w);
+      std::vector<double> force_time = l.pressure(w);
+      for (std::size_t b = 0; b < force_time.size(); ++b)
+        force_time[b] =
+            force_time[b] * t * area + (prior.time > 0.0 ? prior.force_time.at(b) : 0.0);
+      put(out, prior.time + t);
+      put_doubles(out, force_time);
+    }
+  dem::write_restart(dem_, out);
+}
+
+void RigSimulation::read_restart(std::istream& in)
+{
+  char head[sizeof restart_magic];
+  if (!in.read(head, sizeof head) || std::string(head, sizeof head - 1) != restart_magic)
+    throw std::runtime_error("not a beltsim rig restart file");
+  if (moving_ || dem_.particles().n_owned() > 0)
+    throw std::logic_error("rig restart: read into a fresh rig only");
+  if (get<std::uint8_t>(in) == 0)
+    throw std::runtime_error("rig restart: the file was written during the fill, which cannot be "
+                             "continued; rerun the case");
+  t_start_ = get<double>(in);
+  step_start_ = get<std::int64_t>(in);
+  fill_.generated = get<std::uint64_t>(in);
+  fill_.removed_by_shaping = get<std::uint64_t>(in);
+  fill_.lost = get<std::uint64_t>(in);
+  fill_.particles = get<std::uint64_t>(in);
+  fill_.mass = get<double>(in);
+  fill_.bulk_density = get<double>(in);
+  fill_.kinetic_energy = get<double>(in);
+  prior_pads_.resize(get<std::uint64_t>(in));
+  for (dem::TimeSeries& s : prior_pads_) {
+    s.time = get_doubles(in);
+    s.value = get_doubles(in);
+  }
+  for (auto& side : prior_profiles_)
+    for (Accumulated& a : side) {
+      a.time = get<double>(in);
+      a.force_time = get_doubles(in);
+    }
+  dem::read_restart(dem_, in);
+  start_motion();
+  if (prior_pads_.size() != pads_.size())
+    throw std::runtime_error("rig restart: the file has another pad layout than the case");
+  for (Side side : both_sides)
+    for (const Accumulated& a : prior_profiles_[static_cast<int>(side)])
+      if (a.force_time.size() != static_cast<std::size_t>(profiles_[0]->settings().n_bins))
+        throw std::runtime_error("rig restart: the file has other profile bins than the case");
 }
 
 } // namespace beltsim::rig

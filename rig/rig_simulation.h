@@ -11,6 +11,8 @@
 #include "rig/rig_geometry.h"
 #include "rig/side_motion.h"
 
+#include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,9 +81,25 @@ public:
   bool fill();
   bool oscillate();
 
+  // Restart files: the rig's own state (oscillation start, fill report, what the sensors have
+  // measured so far) followed by the DEM state (dem::write_restart).  Written during or after
+  // the oscillation; read_restart() then takes the place of fill(), and oscillate() runs the
+  // cycles that remain of measurement.cycles, bit-identically to an uninterrupted run (pad
+  // samples too, when the restart falls on a sample boundary, as checkpoints do).
+  void write_restart(std::ostream& out);
+  void read_restart(std::istream& in);
+  // During oscillate(), calls `write` after every `cycles` cycles (0: never).
+  void set_checkpoint(int cycles, std::function<void()> write);
+  // Cycles of oscillation run so far, including those before a restart.
+  double cycles_run() const;
+
+  // What was measured, including the part before a restart.
+  dem::TimeSeries pad_series(std::size_t k) const;
+  // Load profile [Pa] of a side; window 0 is the closed state, window 1 the open one.
+  std::vector<double> profile_pressure(Side s, std::size_t window) const;
+
   const FillReport& fill_report() const { return fill_; }
   const std::vector<RigPad>& pads() const { return pads_; }
-  // Load profile of a side; window 0 is the closed state, window 1 the open one.
   const dem::LoadProfile* profile(Side s) const { return profiles_[static_cast<int>(s)]; }
   // The cycle phase of the oscillation, with the discarded cycles.
   CycleClock clock() const;
@@ -95,6 +113,7 @@ public:
 private:
   bool advance(long steps);
   void add_sensors();
+  void start_motion();
 
   RigSettings s_;
   dem::DemSystem dem_;
@@ -107,7 +126,20 @@ private:
   std::vector<RigPad> pads_;
   std::array<const dem::LoadProfile*, 2> profiles_{};
   double t_start_ = 0.0;
+  long step_start_ = 0; // DEM step count at the start of the oscillation
+  bool moving_ = false; // the oscillation has started (or was restored)
   double fill_seconds_ = 0.0, oscillation_seconds_ = 0.0;
+  int checkpoint_cycles_ = 0;
+  std::function<void()> checkpoint_;
+  // Measured before the restart this run continues: pad series, and per side and window the
+  // profile's force-time integral per bin [N s] with its accumulated time [s].
+  std::vector<dem::TimeSeries> prior_pads_;
+  struct Accumulated
+  {
+    std::vector<double> force_time;
+    double time = 0.0;
+  };
+  std::array<std::array<Accumulated, 2>, 2> prior_profiles_{};
 };
 
 } // namespace beltsim::rig

@@ -3,6 +3,7 @@
 #include "app/case_parameters.h"
 #include "app/input_error.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace beltsim::app {
@@ -36,8 +37,17 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 
   prm.enter_subsection("fill");
+  prm.declare_entry("method", "pour", dealii::Patterns::Selection("pour|lattice"),
+                    "pour: random non-overlapping positions up to the pour height, raining into "
+                    "the trough (the paper's poured fill; LIGGGHTS insert/pack); lattice: a "
+                    "jittered cubic lattice below overfill x the target surface.");
+  declare_quantity(prm, "pour height", "0.25", Double(0.01, 10), "m",
+                   "pour: particles are generated between the base and this height.");
+  declare_quantity(prm, "pour solid fraction", "0.4", Double(0.01, 0.6), "-",
+                   "pour: solid fraction aimed at (random insertion jams near 0.38).");
   declare_quantity(prm, "overfill", "1.5", Double(1, 5), "-",
-                   "Particles are generated below this multiple of the target surface height.");
+                   "lattice: particles are generated below this multiple of the target surface "
+                   "height.");
   declare_quantity(prm, "settle time", "0.5", Double(0, 100), "s",
                    "Settling after generation, sides at the mean angle.");
   declare_quantity(prm, "resettle time", "0.3", Double(0, 100), "s",
@@ -63,6 +73,15 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
   declare_quantity(prm, "pad sample interval", "0.001", Double(1e-6, 1), "s",
                    "Pads record the mean pressure over intervals of this length.");
   prm.leave_subsection();
+
+  prm.enter_subsection("restart");
+  prm.declare_entry("file", "", dealii::Patterns::Anything(),
+                    "A restart.bin of an earlier run of the same case to continue from, up to "
+                    "measurement/cycles in all; empty: a fresh run.  Every run writes restart.bin "
+                    "when it ends or is interrupted after the fill.");
+  declare_quantity(prm, "checkpoint interval", "0", Integer(0, 100000), "cycle",
+                   "Also write restart.bin after every so many cycles; 0: only at the end.");
+  prm.leave_subsection();
 }
 
 void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
@@ -85,6 +104,10 @@ void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
   g.surcharge_angle = surcharge_angle;
 
   prm.enter_subsection("fill");
+  settings.fill.method =
+      prm.get("method") == "pour" ? rig::FillMethod::pour : rig::FillMethod::lattice;
+  settings.fill.pour_height = prm.get_double("pour height");
+  settings.fill.pour_fraction = prm.get_double("pour solid fraction");
   settings.fill.overfill = prm.get_double("overfill");
   settings.fill.settle_time = prm.get_double("settle time");
   settings.fill.resettle_time = prm.get_double("resettle time");
@@ -103,6 +126,13 @@ void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
   settings.pads.top_start = prm.get_double("top pad start");
   settings.pads.sample_interval = prm.get_double("pad sample interval");
   prm.leave_subsection();
+
+  prm.enter_subsection("restart");
+  restart_file = prm.get("file");
+  checkpoint_cycles = prm.get_integer("checkpoint interval");
+  prm.leave_subsection();
+  if (!restart_file.empty() && !std::filesystem::is_regular_file(restart_file))
+    throw InputError("restart/file: no such file '" + restart_file + "'");
 
   if (m.discarded_cycles >= m.cycles)
     throw InputError("measurement/discarded cycles (" + std::to_string(m.discarded_cycles) +

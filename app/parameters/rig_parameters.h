@@ -16,7 +16,9 @@ struct RigParameters
 {
   rig::RigSettings settings; ///< geometry angles/lengths from `trough` are filled in by parse()
   rig::DriveSettings drive;
-  std::string angle_table; ///< CSV of time [s], side angle [deg]; empty: the drive
+  std::string angle_table;   ///< CSV of time [s], side angle [deg]; empty: the drive
+  std::string restart_file;  ///< `restart/file`: continue from it; empty: a fresh run
+  int checkpoint_cycles = 0; ///< `restart/checkpoint interval`: write restart.bin every so many
 
   static void declare(dealii::ParameterHandler& prm);
   /// Reads `rig`, `fill`, `measurement` with β₀, L and the pad size given; throws InputError.

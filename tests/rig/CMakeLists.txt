@@ -7,6 +7,8 @@ endforeach()
 
 beltsim_test(rig_command_test SOURCES rig_command_test.cc LIBS beltsim_run_process)
 add_dependencies(rig_command_test beltsim)
+beltsim_test(rig_restart_test SOURCES rig_restart_test.cc LIBS beltsim_run_process)
+add_dependencies(rig_restart_test beltsim)
 
 # The paper's findings on the three 10 mm cases.  One ctest entry for the whole executable:
 # gtest_discover_tests would start one process per test and run the cases once per test.

@@ -25,6 +25,8 @@ TEST(RigCommand, RejectsBadInputNamingTheParameter)
   expect_bad_input("measurement/top pad start=0.15", "top pad start");
   expect_bad_input("dem/rolling model=sticky", "dem/rolling model");
   expect_bad_input("threads=-1", "threads");
+  expect_bad_input("fill/method=sprinkle", "fill/method");
+  expect_bad_input("restart/checkpoint interval=-1", "restart/checkpoint interval");
 }
 
 TEST(RigCommand, HelpListsTheRigParametersWithUnits)
