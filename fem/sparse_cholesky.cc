@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <mutex>
 #include <stdexcept>
 #include <sys/mman.h>
@@ -51,14 +52,29 @@ void* realloc_on_huge_pages(void* old_block, std::size_t bytes)
   return block;
 }
 
-// SuiteSparse's allocator hooks are process-wide; set them once.
-void use_huge_pages_in_suitesparse()
+// One BLAS thread unless OPENBLAS_NUM_THREADS says otherwise: a second one
+// gains little on these supernodes (default mesh, 0.7-0.8 s wall either way)
+// and would take the other core from the DEM's OpenMP threads.  Looked up at
+// run time: the reference BLAS has no such call.
+void use_one_blas_thread()
+{
+  if (std::getenv("OPENBLAS_NUM_THREADS"))
+    return;
+  using SetThreads = void (*)(int);
+  if (const auto set =
+          reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(1);
+}
+
+// Process-wide settings of the libraries under CHOLMOD; made once.
+void configure_suitesparse()
 {
   static std::once_flag once;
   std::call_once(once, [] {
     SuiteSparse_config.malloc_func = malloc_on_huge_pages;
     SuiteSparse_config.calloc_func = calloc_on_huge_pages;
     SuiteSparse_config.realloc_func = realloc_on_huge_pages;
+    use_one_blas_thread();
   });
 }
 
@@ -74,7 +90,7 @@ struct SparseCholesky::Factor
 
 SparseCholesky::SparseCholesky()
 {
-  use_huge_pages_in_suitesparse(); // before CHOLMOD allocates anything
+  configure_suitesparse(); // before CHOLMOD allocates anything
   factor_ = std::make_unique<Factor>();
 }
 
