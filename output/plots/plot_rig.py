@@ -17,9 +17,15 @@ from figure_file import save_figure
 
 
 def kh_lines(ax, s, vertical=False):
-    for key, label, style in (("kh_active_pressure_Pa", "Krause–Hettler active", "--"),
-                              ("kh_passive_pressure_Pa", "Krause–Hettler passive", ":")):
-        ax.axhline(s[key], color="k", ls=style, lw=1, label=f"{label} {s[key]:.0f} Pa")
+    # Black: at the paper's bulk density (Table 3); grey: at the density the DEM fill reached.
+    for key, label, style in (("kh_active_pressure", "Krause–Hettler active", "--"),
+                              ("kh_passive_pressure", "Krause–Hettler passive", ":")):
+        ax.axhline(s[key + "_Pa"], color="k", ls=style, lw=1,
+                   label=f"{label} {s[key + '_Pa']:.0f} Pa")
+        if key + "_dem_density_Pa" in s:
+            v = s[key + "_dem_density_Pa"]
+            ax.axhline(v, color="0.5", ls=style, lw=1,
+                       label=f"{label}, DEM bulk density {v:.0f} Pa")
 
 
 def pad_traces(f, s, out):
