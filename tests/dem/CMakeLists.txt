@@ -6,6 +6,7 @@ set(dem_tests
   contact/linear_spring_dashpot
   contact/tangential_spring
   contact/rolling_resistance
+  contact/sjkr_cohesion
   system/velocity_verlet
   system/particle_contacts
   system/dem_system
