@@ -1,5 +1,8 @@
-// The paper's findings (Section 5, Table 3) on the three 10 mm CI cases.  The cases run once for
-// the whole executable (SetUpTestSuite), which is why CMake registers it as one ctest entry.
+// The paper's findings (Section 5, Table 3) on the three 10 mm CI cases.  The Krause-Hettler
+// pressures they are compared with use the bulk density the DEM fill reached
+// (kh_*_dem_density_Pa), so that theory and DEM carry the same mass (docs/validation.md).  The
+// cases run once for the whole executable (SetUpTestSuite), which is why CMake registers it as one
+// ctest entry.
 #include "tests/app/run_beltsim.h"
 
 #include <algorithm>
@@ -16,12 +19,13 @@ namespace {
 
 const std::vector<std::string> materials = {"river_sand", "gravel", "magnetite"};
 
-// Findings these CI cases (uncalibrated 10 mm spheres) do not reproduce.  docs/validation.md
-// records their numbers.  They are not loosened to pass: the test asserts that they are still
-// not met, so a change that reproduces one fails here until the list and the record are updated.
-const std::set<std::pair<std::string, std::string>> not_reproduced = {
-    {"river_sand", "open max"}, {"river_sand", "closed peak"}, {"gravel", "open max"},
-    {"gravel", "open mean"},    {"gravel", "closed peak"},     {"magnetite", "open max"}};
+// Findings these CI cases (calibrated 10 mm spheres, poured fill) do not reproduce: the gravel
+// closed peak at 0.025 m and the magnetite open maximum of 1.54 kPa (at 25 mm), both single
+// 10 mm bins of 10 mm spheres.  docs/validation.md records their numbers.  They are not loosened
+// to pass: the test asserts that they are still not met, so a change that reproduces one fails
+// here until the list and the record are updated.
+const std::set<std::pair<std::string, std::string>> not_reproduced = {{"gravel", "closed peak"},
+                                                                      {"magnetite", "open max"}};
 
 // Asserts `met` for a finding, or its absence for a listed deviation.
 void expect_finding(const std::string& material, const std::string& finding, bool met,
@@ -97,7 +101,9 @@ TEST_F(RigComparison, OpenStateMeanWithin35PercentOfKrauseHettlerActive)
 {
   for (const auto& m : materials) {
     const auto& r = result(m);
-    const double ratio = double(r["open_mean_pressure_Pa"]) / double(r["kh_active_pressure_Pa"]);
+    // The wedge at the bulk density the fill reached: the same mass per length as the DEM.
+    const double ratio =
+        double(r["open_mean_pressure_Pa"]) / double(r["kh_active_pressure_dem_density_Pa"]);
     expect_finding(m, "open mean", std::abs(ratio - 1.0) <= 0.35,
                    numbers("open mean / KH active", ratio, "0.65-1.35"));
   }
@@ -107,13 +113,15 @@ TEST_F(RigComparison, ClosedStateMeanBelowKrauseHettlerPassive)
 {
   for (const auto& m : materials) {
     const auto& r = result(m);
-    const double ratio = double(r["closed_mean_pressure_Pa"]) / double(r["kh_passive_pressure_Pa"]);
+    const double ratio =
+        double(r["closed_mean_pressure_Pa"]) / double(r["kh_passive_pressure_dem_density_Pa"]);
     expect_finding(m, "closed mean", ratio < 1.0,
                    numbers("closed mean / KH passive", ratio, "< 1"));
   }
   // "significantly lower for magnetite": at most half of the passive wedge.
   const auto& r = result("magnetite");
-  const double ratio = double(r["closed_mean_pressure_Pa"]) / double(r["kh_passive_pressure_Pa"]);
+  const double ratio =
+      double(r["closed_mean_pressure_Pa"]) / double(r["kh_passive_pressure_dem_density_Pa"]);
   expect_finding("magnetite", "closed mean clearly below", ratio < 0.5,
                  numbers("closed mean / KH passive", ratio, "< 0.5"));
 }
