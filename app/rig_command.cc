@@ -143,6 +143,11 @@ nlohmann::json RigCommand::run(const RunContext& context)
       {"bulk_density", fill.bulk_density},
       {"particles_generated", fill.generated},
       {"particles_spilled", fill.lost},
+      // Left the rig's box in the fill or the oscillation (never lost silently); the DEM counts
+      // the particles shaped off the fill as removed too.
+      {"particles_lost", sim.dem().removed_particles() - fill.removed_by_shaping},
+      {"particles_at_end", sim.dem().particles().n_owned()},
+      {"wall_contacts_dropped", sim.dem().wall_contacts_dropped()},
       {"cycles_used", results.cycles_used},
       {"cycles_run", sim.cycles_run()},
       {"restarted_from", rig_.restart_file},

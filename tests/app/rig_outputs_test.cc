@@ -40,6 +40,15 @@ TEST(RigOutputs, SnapshotsAndDemTimeSeriesOpenAndAgreeWithTheSummary)
   EXPECT_EQ(radius.size(), summary["particles"].get<std::size_t>());
   EXPECT_TRUE(fs::exists(fs::path(dir) / "walls.pvd"));
 
+  // Particles that left the box after the fill are the difference between fill and end.
+  const auto lost = summary["particles_lost"].get<std::size_t>();
+  const auto spilled = summary["particles_spilled"].get<std::size_t>();
+  ASSERT_GE(lost, spilled);
+  EXPECT_EQ(summary["particles_at_end"].get<std::size_t>(),
+            summary["particles"].get<std::size_t>() - (lost - spilled));
+  // The rig's corners (base, side and end wall) need at most three of the four contact slots.
+  EXPECT_EQ(summary["wall_contacts_dropped"].get<std::size_t>(), 0u);
+
   // The energies and contact counts, with units; a settled, oscillated bed has a coordination
   // number between that of a loose (about 3) and the densest packing (12).
   const beltsim::output::Hdf5Reader h5(fs::path(dir) / "rig.h5");
