@@ -5,6 +5,7 @@
 #include "dem/contact/tangential_spring.h"
 
 #include <numbers>
+#include <type_traits>
 
 namespace beltsim::dem {
 
@@ -31,8 +32,8 @@ struct ContactResult
 
 // One contact: normal spring-dashpot, SJKR cohesion, tangential spring with Coulomb limit and
 // rolling resistance.  Shared by particle-particle and particle-wall contacts.
-template <class Model>
-inline ContactResult contact_force(const Model& model, const RollingResistance* rolling,
+template <class Model, class Rolling>
+inline ContactResult contact_force(const Model& model, const Rolling& rolling,
                                    const PairCoefficients& c, const ContactKinematics& k,
                                    Vec3& tangential_history, Vec3& rolling_history, double dt)
 {
@@ -45,11 +46,11 @@ inline ContactResult contact_force(const Model& model, const RollingResistance* 
   ContactResult r;
   r.tangential = tangential_force(tangential_history, k.n, vt, s.kt, s.gamma_t, c.friction, fn, dt);
   r.force = (fn - f_cohesion) * k.n + r.tangential;
-  if (rolling)
-    r.rolling_torque = rolling->torque(
-        c, {k.n, k.omega_rel, fn, s.kn, k.r_eff, k.inertia_eff, dt, s.kt}, rolling_history);
-  else
+  if constexpr (std::is_same_v<Rolling, NoRollingResistance>)
     r.rolling_torque.setZero();
+  else
+    r.rolling_torque = rolling.torque(
+        c, {k.n, k.omega_rel, fn, s.kn, k.r_eff, k.inertia_eff, dt, s.kt}, rolling_history);
   return r;
 }
 

@@ -1,82 +1,8 @@
 #include "dem/contact/rolling_resistance.h"
 
-#include "dem/contact/tangential_spring.h"
-
-#include <cmath>
 #include <stdexcept>
 
 namespace beltsim::dem {
-
-namespace {
-
-Vec3 rolling_velocity(const RollingInput& in)
-{
-  // Only the rolling part of the relative spin; twisting about n is not resisted.
-  return in.omega_rel - in.omega_rel.dot(in.n) * in.n;
-}
-
-// EPSD type C (Ai, Chen, Rotter & Ooi 2011, Eqs. 11-17; Wensrich & Katterfeld 2012):
-//   k_r = 2.25 kn mu_r^2 R*^2,   M_k^{t+dt} = M_k^t - k_r omega_r dt,   |M_k| <= mu_r |F_n| R*,
-//   M_d = -eta_r 2 sqrt(I_r k_r) omega_r while the spring is below its limit.
-class Epsd final : public RollingResistance
-{
-public:
-  RollingModelKind kind() const override { return RollingModelKind::epsd; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
-  {
-    const double mu_r = c.rolling_friction;
-    const Vec3 w = rolling_velocity(in);
-    const double kr = 2.25 * in.kn * mu_r * mu_r * in.r_eff * in.r_eff;
-    rotate_into_tangent_plane(history, in.n);
-    history -= kr * in.dt * w;
-    const double limit = mu_r * std::abs(in.normal_force) * in.r_eff;
-    const double m2 = history.squaredNorm();
-    if (m2 > limit * limit) {
-      history *= limit / std::sqrt(m2);
-      return history; // fully mobilised: the damper is off
-    }
-    const double cr = c.rolling_damping * 2.0 * std::sqrt(in.inertia_eff * kr);
-    return history - cr * w;
-  }
-};
-
-// LIGGGHTS 3.8 `rolling_friction epsd2` (rolling_model_epsd2.h): the same elastic-plastic spring
-// as type C but with k_r = k_t R*^2 (k_t the tangential stiffness, 8 G* sqrt(R* d) for Hertz)
-// and no damper.  At mu_r = 0.3 this spring is about six times stiffer than type C's.
-class Epsd2 final : public RollingResistance
-{
-public:
-  RollingModelKind kind() const override { return RollingModelKind::epsd2; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
-  {
-    const Vec3 w = rolling_velocity(in);
-    const double kr = in.kt * in.r_eff * in.r_eff;
-    rotate_into_tangent_plane(history, in.n);
-    history -= kr * in.dt * w;
-    const double limit = c.rolling_friction * std::abs(in.normal_force) * in.r_eff;
-    const double m2 = history.squaredNorm();
-    if (m2 > limit * limit)
-      history *= limit / std::sqrt(m2);
-    return history;
-  }
-};
-
-// Constant directional torque M = -mu_r |F_n| R* omega_r / |omega_r| (type A, Ai et al. 2011).
-class ConstantTorque final : public RollingResistance
-{
-public:
-  RollingModelKind kind() const override { return RollingModelKind::constant_torque; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3&) const override
-  {
-    const Vec3 w = rolling_velocity(in);
-    const double wn = w.norm();
-    if (wn == 0.0)
-      return Vec3::Zero();
-    return -c.rolling_friction * std::abs(in.normal_force) * in.r_eff / wn * w;
-  }
-};
-
-} // namespace
 
 std::unique_ptr<RollingResistance> make_rolling_resistance(RollingModelKind kind)
 {

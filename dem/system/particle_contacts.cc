@@ -6,14 +6,15 @@
 
 #include <omp.h>
 #include <stdexcept>
+#include <type_traits>
 
 namespace beltsim::dem {
 
 namespace {
 
-template <class Model>
-std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStore& p,
-                         VerletList& list, double dt, ForceBuffers& buffers)
+template <class Model, class Rolling>
+std::size_t contact_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
+                         ParticleStore& p, VerletList& list, double dt, ForceBuffers& buffers)
 {
   const std::size_t rows = list.n_rows();
   if (rows != p.n_owned())
@@ -52,7 +53,7 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
         kin.r_eff = ri * rj / rsum;
         kin.m_eff = mi * mj / (mi + mj);
         kin.v_rel = p.v[i] - p.v[j] - (lever_i * p.omega[i] + lever_j * p.omega[j]).cross(n);
-        if (law.rolling) {
+        if constexpr (!std::is_same_v<Rolling, NoRollingResistance>) {
           kin.omega_rel = p.omega[i] - p.omega[j];
           // Ai et al. (2011): I_r^-1 = (I_i + m_i r_i^2)^-1 + (I_j + m_j r_j^2)^-1.
           const double ii = p.inertia[i] + mi * ri * ri, ij = p.inertia[j] + mj * rj * rj;
@@ -64,7 +65,7 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
           kin.contact_radius2 = std::max(0.0, ri * ri - q * q / (4.0 * dist2));
         }
         const ContactResult r =
-            contact_force(model, law.rolling, c, kin, list.tangential(k), list.rolling(k), dt);
+            contact_force(model, rolling, c, kin, list.tangential(k), list.rolling(k), dt);
         const Vec3 nxt = n.cross(r.tangential);
         p.force[i] += r.force;
         buffers.force(t, j, p) -= r.force;
@@ -83,8 +84,11 @@ std::size_t contact_loop(const Model& model, const ContactLaw& law, ParticleStor
 std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,
                                       double dt, ForceBuffers& buffers)
 {
-  return visit_contact_model(
-      law.model, [&](const auto& model) { return contact_loop(model, law, p, list, dt, buffers); });
+  return visit_contact_model(law.model, [&](const auto& model) {
+    return visit_rolling_resistance(law.rolling, [&](const auto& rolling) {
+      return contact_loop(model, rolling, law, p, list, dt, buffers);
+    });
+  });
 }
 
 double particle_contact_energy(const ContactLaw& law, const ParticleStore& p,

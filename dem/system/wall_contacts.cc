@@ -54,9 +54,10 @@ std::vector<std::size_t> balanced_ranges(const ParticleStore& p, int n_threads)
   return cuts;
 }
 
-template <class Model>
-WallContactCount wall_loop(const Model& model, const ContactLaw& law, const WallSet& walls,
-                           ParticleStore& p, double dt, std::vector<WallContactRecord>& records)
+template <class Model, class Rolling>
+WallContactCount wall_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
+                           const WallSet& walls, ParticleStore& p, double dt,
+                           std::vector<WallContactRecord>& records)
 {
   const std::size_t n = p.n_owned();
   records.resize(n * max_contacts);
@@ -134,7 +135,7 @@ WallContactCount wall_loop(const Model& model, const ContactLaw& law, const Wall
       kin.inertia_eff = p.inertia[i] + p.mass[i] * r * r;
       kin.contact_radius2 = r * r - lever * lever; // cheap enough to set always
       const ContactResult res =
-          contact_force(model, law.rolling, law.coefficients(p.material[i], walls.material(w.wall)),
+          contact_force(model, rolling, law.coefficients(p.material[i], walls.material(w.wall)),
                         kin, h.tangential, h.rolling, dt);
       w.force = res.force;
       p.force[i] += res.force;
@@ -152,8 +153,11 @@ WallContactCount wall_loop(const Model& model, const ContactLaw& law, const Wall
 WallContactCount apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
                                      double dt, std::vector<WallContactRecord>& records)
 {
-  return visit_contact_model(
-      law.model, [&](const auto& model) { return wall_loop(model, law, walls, p, dt, records); });
+  return visit_contact_model(law.model, [&](const auto& model) {
+    return visit_rolling_resistance(law.rolling, [&](const auto& rolling) {
+      return wall_loop(model, rolling, law, walls, p, dt, records);
+    });
+  });
 }
 
 } // namespace beltsim::dem
