@@ -10,7 +10,7 @@ namespace beltsim::dem {
 
 namespace {
 
-const char magic[] = "beltsim-dem-restart-1";
+const char magic[] = "beltsim-dem-restart-2";
 
 template <class T>
 void put(std::ostream& out, const T& v)
@@ -46,6 +46,33 @@ void get_vector(std::istream& in, std::vector<T>& v, std::size_t expected)
     throw std::runtime_error("restart file truncated");
 }
 
+// Pair histories field by field: the struct's padding bytes are indeterminate, and identical
+// states must give identical files.
+void put_pairs(std::ostream& out, const std::vector<VerletList::Entry>& pairs)
+{
+  put<std::uint64_t>(out, pairs.size());
+  for (const VerletList::Entry& e : pairs) {
+    put(out, e.a);
+    put(out, e.b);
+    put(out, e.h.tangential);
+    put(out, e.h.rolling);
+    put<std::uint8_t>(out, e.h.touching ? 1 : 0);
+  }
+}
+
+std::vector<VerletList::Entry> get_pairs(std::istream& in)
+{
+  std::vector<VerletList::Entry> pairs(get<std::uint64_t>(in));
+  for (VerletList::Entry& e : pairs) {
+    e.a = get<std::int64_t>(in);
+    e.b = get<std::int64_t>(in);
+    e.h.tangential = get<Vec3>(in);
+    e.h.rolling = get<Vec3>(in);
+    e.h.touching = get<std::uint8_t>(in) != 0;
+  }
+  return pairs;
+}
+
 // The owned part of a per-particle field (ghosts are rebuilt after reading).
 template <class T>
 std::vector<T> owned(const std::vector<T>& v, std::size_t n)
@@ -78,7 +105,7 @@ void write_restart(DemSystem& dem, std::ostream& out)
   put_vector(out, owned(p.material, n));
   put_vector(out, p.wall_contact_count);
   put_vector(out, p.wall_contacts);
-  put_vector(out, dem.neighbour_list().touching_entries(p));
+  put_pairs(out, dem.neighbour_list().touching_entries(p));
   const auto& meshes = dem.walls().meshes();
   put<std::uint64_t>(out, meshes.size());
   for (const TriangleMesh& m : meshes) {
@@ -120,10 +147,7 @@ void read_restart(DemSystem& dem, std::istream& in)
   get_vector(in, p.material, n);
   get_vector(in, p.wall_contact_count, n);
   get_vector(in, p.wall_contacts, n * ParticleStore::max_wall_contacts);
-  std::vector<VerletList::Entry> pairs;
-  const auto n_pairs = get<std::uint64_t>(in);
-  in.seekg(-static_cast<std::streamoff>(sizeof(std::uint64_t)), std::ios::cur);
-  get_vector(in, pairs, n_pairs);
+  std::vector<VerletList::Entry> pairs = get_pairs(in);
   dem.neighbour_list().set_pending_history(std::move(pairs));
   auto& meshes = dem.walls().meshes();
   if (get<std::uint64_t>(in) != meshes.size())

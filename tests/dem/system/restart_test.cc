@@ -67,6 +67,19 @@ TEST(Restart, ContinuesBitIdentically)
   }
 }
 
+TEST(Restart, IdenticalStatesGiveIdenticalFiles)
+{
+  // Byte for byte, so that a restart can be checked by its hash (no padding bytes written).
+  DemSystem a = scene(), b = scene();
+  a.run(8000);
+  b.run(8000);
+  std::stringstream fa, fb;
+  write_restart(a, fa);
+  write_restart(b, fb);
+  ASSERT_GT(a.pair_contacts(), 30u); // pair histories are in the file
+  EXPECT_EQ(fa.str(), fb.str());
+}
+
 TEST(Restart, RejectsAForeignFile)
 {
   DemSystem b = scene();
