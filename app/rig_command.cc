@@ -88,8 +88,8 @@ nlohmann::json RigCommand::run(const RunContext& context)
   if (snapshots_.snapshot_interval > 0.0)
     sim.dem().add_sensor(
         std::make_unique<output::DemSnapshots>(context.output_dir, snapshots_.snapshot_interval));
-  monitor_ =
-      &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
+  const dem::ContactMonitor& monitor =
+      sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
   std::cerr << "rig: " << material_.name << ", " << threads << " threads\n";
   const auto write_restart = [&] {
     std::ostringstream state(std::ios::binary);
@@ -199,12 +199,13 @@ nlohmann::json RigCommand::run(const RunContext& context)
                   results.profile.closed[b]);
   std::fflush(stdout);
 
-  write_outputs(context, sim, results, summary);
+  write_outputs(context, sim, monitor, results, summary);
   return summary;
 }
 
 void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulation& sim,
-                               const rig::RigResults& results, const nlohmann::json& summary) const
+                               const dem::ContactMonitor& monitor, const rig::RigResults& results,
+                               const nlohmann::json& summary) const
 {
   const auto& dir = context.output_dir;
   // Pad pressure time series: CSV and HDF5.
@@ -250,8 +251,7 @@ void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulati
   }
   h5.write("/motion/phase", phase, "cycle");
   h5.write("/motion/side_angle", angle, "deg");
-  if (monitor_)
-    output::write_sensor_series(h5, "/dem", *monitor_); // this run's part, fill included
+  output::write_sensor_series(h5, "/dem", monitor); // this run's part, fill included
   h5.set_attribute("/", "material", material_.name);
   h5.commit();
 

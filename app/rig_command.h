@@ -30,7 +30,8 @@ public:
 
 private:
   void write_outputs(const RunContext& context, const rig::RigSimulation& sim,
-                     const rig::RigResults& results, const nlohmann::json& summary) const;
+                     const dem::ContactMonitor& monitor, const rig::RigResults& results,
+                     const nlohmann::json& summary) const;
 
   TroughParameters trough_{};
   MaterialParameters material_{};
@@ -38,7 +39,6 @@ private:
   RigParameters rig_{};
   DemParameters dem_{};
   SnapshotParameters snapshots_{};
-  const dem::ContactMonitor* monitor_ = nullptr; // set by run()
   // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
   std::pair<double, double> kh_pressures(double bulk_density) const;
 
