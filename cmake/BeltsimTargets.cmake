@@ -12,7 +12,8 @@ string(REPLACE " -g " " " DEAL_II_CXX_FLAGS " ${DEAL_II_CXX_FLAGS} ")
 add_library(beltsim_compile_options INTERFACE)
 target_compile_options(beltsim_compile_options INTERFACE
   -Wall -Wextra
-  $<$<CONFIG:Release>:-O3 -march=native -DNDEBUG>
+  # No errno from sqrt and friends: the force loops then use the bare instructions.
+  $<$<CONFIG:Release>:-O3 -march=native -fno-math-errno -DNDEBUG>
   $<$<CONFIG:Debug>:-O0 -g>)
 
 # beltsim_plain_library(name SOURCES ...): a library without deal.II.

@@ -18,11 +18,12 @@ enum class RollingModelKind
   constant_torque // constant directional torque, type A
 };
 
-// What a rolling-resistance law sees of one contact.
-struct RollingInput
+// What a rolling-resistance law sees of one contact (V: see tangential_spring.h).
+template <class V>
+struct BasicRollingInput
 {
-  Vec3 n;              // contact normal
-  Vec3 omega_rel;      // omega_i - omega_j (partner spin 0 for walls)
+  V n;                 // contact normal
+  V omega_rel;         // omega_i - omega_j (partner spin 0 for walls)
   double normal_force; // elastic + damping normal force
   double kn;           // normal stiffness of the contact law at this overlap
   double r_eff;        // R*
@@ -30,8 +31,10 @@ struct RollingInput
   double dt;
   double kt = 0.0; // tangential stiffness of the contact law at this overlap (epsd2)
 };
+using RollingInput = BasicRollingInput<Vec3>;
 
-// Rolling resistance: returns the torque on particle i (the partner gets the opposite).
+// Rolling resistance: returns the torque on particle i (the partner gets the opposite).  Each law
+// also has a template compute_torque() for any vector type, which the force loops call.
 class RollingResistance
 {
 public:
@@ -41,7 +44,8 @@ public:
   virtual Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const = 0;
 };
 
-inline Vec3 rolling_velocity(const RollingInput& in)
+template <class V>
+inline V rolling_velocity(const BasicRollingInput<V>& in)
 {
   // Only the rolling part of the relative spin; twisting about n is not resisted.
   return in.omega_rel - in.omega_rel.dot(in.n) * in.n;
@@ -56,18 +60,20 @@ public:
   RollingModelKind kind() const override { return RollingModelKind::epsd; }
   Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
   {
+    return compute_torque(c, in, history);
+  }
+  template <class V>
+  V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V& history) const
+  {
     const double mu_r = c.rolling_friction;
-    const Vec3 w = rolling_velocity(in);
+    const V w = rolling_velocity(in);
     const double kr = 2.25 * in.kn * mu_r * mu_r * in.r_eff * in.r_eff;
     rotate_into_tangent_plane(history, in.n);
     history -= kr * in.dt * w;
-    const double limit = mu_r * std::abs(in.normal_force) * in.r_eff;
-    const double m2 = history.squaredNorm();
-    if (m2 > limit * limit) {
-      history *= limit / std::sqrt(m2);
-      return history; // fully mobilised: the damper is off
-    }
-    const double cr = c.rolling_damping * 2.0 * std::sqrt(in.inertia_eff * kr);
+    const Cap cap = coulomb_cap(history.squaredNorm(), mu_r * std::abs(in.normal_force) * in.r_eff);
+    history *= cap.scale;
+    // Fully mobilised: the damper is off.
+    const double cr = cap.capped ? 0.0 : c.rolling_damping * 2.0 * std::sqrt(in.inertia_eff * kr);
     return history - cr * w;
   }
 };
@@ -81,14 +87,18 @@ public:
   RollingModelKind kind() const override { return RollingModelKind::epsd2; }
   Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
   {
-    const Vec3 w = rolling_velocity(in);
+    return compute_torque(c, in, history);
+  }
+  template <class V>
+  V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V& history) const
+  {
+    const V w = rolling_velocity(in);
     const double kr = in.kt * in.r_eff * in.r_eff;
     rotate_into_tangent_plane(history, in.n);
     history -= kr * in.dt * w;
-    const double limit = c.rolling_friction * std::abs(in.normal_force) * in.r_eff;
-    const double m2 = history.squaredNorm();
-    if (m2 > limit * limit)
-      history *= limit / std::sqrt(m2);
+    history *= coulomb_cap(history.squaredNorm(),
+                           c.rolling_friction * std::abs(in.normal_force) * in.r_eff)
+                   .scale;
     return history;
   }
 };
@@ -98,13 +108,19 @@ class ConstantTorque final : public RollingResistance
 {
 public:
   RollingModelKind kind() const override { return RollingModelKind::constant_torque; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3&) const override
+  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
   {
-    const Vec3 w = rolling_velocity(in);
+    return compute_torque(c, in, history);
+  }
+  template <class V>
+  V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V&) const
+  {
+    const V w = rolling_velocity(in);
     const double wn = w.norm();
-    if (wn == 0.0)
-      return Vec3::Zero();
-    return -c.rolling_friction * std::abs(in.normal_force) * in.r_eff / wn * w;
+    const double scale = wn > 0.0 ? c.rolling_friction * std::abs(in.normal_force) * in.r_eff /
+                                        std::max(wn, tiny_positive)
+                                  : 0.0;
+    return -scale * w;
   }
 };
 

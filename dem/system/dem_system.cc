@@ -210,7 +210,7 @@ void DemSystem::rebuild_neighbours()
 
 void DemSystem::compute_contact_forces()
 {
-  pair_contacts_ = compute_particle_contacts(law(), p_, list_, s_.time_step, buffers_);
+  pair_contacts_ = compute_particle_contacts(law(), p_, list_, s_.time_step, contact_work_);
   p_.fold_ghost_forces();
 }
 

@@ -104,7 +104,7 @@ private:
   std::vector<std::unique_ptr<WallLoads>> loads_; // by wall id, null for walls without loads
   std::vector<std::unique_ptr<Sensor>> sensors_;
   VerletList list_;
-  ForceBuffers buffers_;
+  ParticleContactWorkspace contact_work_;
   std::vector<WallContactRecord> records_;
   std::vector<std::uint32_t> wall_contact_slots_; // for the sensors, see SensorContext
 

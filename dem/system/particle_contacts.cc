@@ -3,7 +3,9 @@
 #include "dem/contact/contact_force.h"
 #include "dem/contact/visit_contact_model.h"
 #include "dem/core/parallel.h"
+#include "dem/core/plain_vec3.h"
 
+#include <algorithm>
 #include <omp.h>
 #include <stdexcept>
 #include <type_traits>
@@ -12,66 +14,229 @@ namespace beltsim::dem {
 
 namespace {
 
+// Touching pairs are handled in blocks: gathered into lane arrays, computed in one vectorised loop
+// over the lanes (the contact laws are branch-free for this), then scattered.  A short last block
+// repeats its last pair in the spare lanes and scatters only the real ones, so every pair goes
+// through the same vector code whatever its position.
+constexpr int lanes = 16;
+
+// PairCoefficients as one row per field: a struct per lane would keep the lane loop scalar.
+struct LaneCoefficients
+{
+  double youngs_eff[lanes], shear_eff[lanes], kn[lanes], kt[lanes], beta[lanes], damping_n[lanes],
+      damping_t[lanes], friction[lanes], rolling_friction[lanes], rolling_damping[lanes],
+      cohesion[lanes];
+  static_assert(sizeof(PairCoefficients) == 11 * sizeof(double),
+                "a PairCoefficients field is missing from LaneCoefficients");
+
+  void set(int l, const PairCoefficients& c)
+  {
+    youngs_eff[l] = c.youngs_eff;
+    shear_eff[l] = c.shear_eff;
+    kn[l] = c.kn;
+    kt[l] = c.kt;
+    beta[l] = c.beta;
+    damping_n[l] = c.damping_n;
+    damping_t[l] = c.damping_t;
+    friction[l] = c.friction;
+    rolling_friction[l] = c.rolling_friction;
+    rolling_damping[l] = c.rolling_damping;
+    cohesion[l] = c.cohesion;
+  }
+  PairCoefficients get(int l) const
+  {
+    return {youngs_eff[l],
+            shear_eff[l],
+            kn[l],
+            kt[l],
+            beta[l],
+            damping_n[l],
+            damping_t[l],
+            friction[l],
+            rolling_friction[l],
+            rolling_damping[l],
+            cohesion[l]};
+  }
+};
+
+struct PairBlock
+{
+  std::size_t i[lanes], j[lanes], k[lanes];
+  // Vectors as three component rows: a[c * lanes + l].
+  double d[3 * lanes];  // x_i - x_j
+  double dv[3 * lanes]; // v_i - v_j
+  double wi[3 * lanes], wj[3 * lanes];
+  double ri[lanes], rj[lanes], mi[lanes], mj[lanes], inertia_i[lanes], inertia_j[lanes];
+  LaneCoefficients c;
+  double ht[3 * lanes], hr[3 * lanes]; // tangential and rolling history, in and out
+  double f[3 * lanes], ti[3 * lanes], tj[3 * lanes];
+};
+
+// The lane loop works on PlainVec3 (Eigen's types would keep it scalar); the particle store on
+// Vec3.
+inline PlainVec3 lane_vec(const double* a, int l)
+{
+  return {a[l], a[lanes + l], a[2 * lanes + l]};
+}
+inline Vec3 lane_eigen(const double* a, int l)
+{
+  return {a[l], a[lanes + l], a[2 * lanes + l]};
+}
+inline void set_lane(double* a, int l, const PlainVec3& v)
+{
+  a[l] = v.x;
+  a[lanes + l] = v.y;
+  a[2 * lanes + l] = v.z;
+}
+inline void set_lane(double* a, int l, const Vec3& v)
+{
+  a[l] = v.x();
+  a[lanes + l] = v.y();
+  a[2 * lanes + l] = v.z();
+}
+
+// The contact of lane l, seen from particle i.
+template <class Model, class Rolling>
+[[gnu::always_inline]] inline void pair_contact(const Model& model, const Rolling& rolling,
+                                                PairBlock& b, int l, double dt)
+{
+  const PlainVec3 d = lane_vec(b.d, l), wi = lane_vec(b.wi, l), wj = lane_vec(b.wj, l);
+  const double ri = b.ri[l], rj = b.rj[l], mi = b.mi[l], mj = b.mj[l];
+  const double rsum = ri + rj, dist2 = d.squaredNorm(), dist = std::sqrt(dist2);
+  const PlainVec3 n = d * (1.0 / dist);
+  const double overlap = rsum - dist;
+  const double lever_i = ri - 0.5 * overlap, lever_j = rj - 0.5 * overlap;
+  const PairCoefficients c = b.c.get(l);
+  BasicContactKinematics<PlainVec3> kin;
+  kin.n = n;
+  kin.overlap = overlap;
+  kin.r_eff = ri * rj / rsum;
+  kin.m_eff = mi * mj / (mi + mj);
+  kin.v_rel = lane_vec(b.dv, l) - (lever_i * wi + lever_j * wj).cross(n);
+  if constexpr (!std::is_same_v<Rolling, NoRollingResistance>) {
+    kin.omega_rel = wi - wj;
+    // Ai et al. (2011): I_r^-1 = (I_i + m_i r_i^2)^-1 + (I_j + m_j r_j^2)^-1.
+    const double ii = b.inertia_i[l] + mi * ri * ri, ij = b.inertia_j[l] + mj * rj * rj;
+    kin.inertia_eff = ii * ij / (ii + ij);
+  }
+  // Radius of the intersection circle of two spheres (SJKR cohesion only).
+  const double q = dist2 - rj * rj + ri * ri;
+  kin.contact_radius2 = c.cohesion != 0.0 ? std::max(0.0, ri * ri - q * q / (4.0 * dist2)) : 0.0;
+  PlainVec3 ht = lane_vec(b.ht, l), hr = lane_vec(b.hr, l);
+  const ContactResult<PlainVec3> r = contact_force(model, rolling, c, kin, ht, hr, dt);
+  const PlainVec3 nxt = n.cross(r.tangential);
+  set_lane(b.ht, l, ht);
+  set_lane(b.hr, l, hr);
+  set_lane(b.f, l, r.force);
+  set_lane(b.ti, l, r.rolling_torque - lever_i * nxt);
+  set_lane(b.tj, l, -r.rolling_torque - lever_j * nxt);
+}
+
+// The vectorised loop: one contact per lane.
+template <class Model, class Rolling>
+void compute_block(const Model& model, const Rolling& rolling, PairBlock& b, double dt)
+{
+#pragma omp simd
+  for (int l = 0; l < lanes; ++l)
+    pair_contact(model, rolling, b, l, dt);
+}
+
+// Loads pairs [first, first + count) of `touching` into b, padding up to the full width.
+using Touching = ParticleContactWorkspace::Touching;
+
+void gather(PairBlock& b, const std::vector<Touching>& touching, std::size_t first, int count,
+            const ContactLaw& law, const ParticleStore& p, VerletList& list)
+{
+  for (int l = 0; l < lanes; ++l) {
+    const auto [i, k] = touching[first + std::min(l, count - 1)];
+    const std::size_t j = list.partner(k);
+    b.i[l] = i;
+    b.j[l] = j;
+    b.k[l] = k;
+    set_lane(b.d, l, p.x[i] - p.x[j]);
+    set_lane(b.dv, l, p.v[i] - p.v[j]);
+    set_lane(b.wi, l, p.omega[i]);
+    set_lane(b.wj, l, p.omega[j]);
+    b.ri[l] = p.radius[i];
+    b.rj[l] = p.radius[j];
+    b.mi[l] = p.mass[i];
+    b.mj[l] = p.mass[j];
+    b.inertia_i[l] = p.inertia[i];
+    b.inertia_j[l] = p.inertia[j];
+    b.c.set(l, law.coefficients(p.material[i], p.material[j]));
+    set_lane(b.ht, l, list.tangential(k));
+    set_lane(b.hr, l, list.rolling(k));
+  }
+}
+
+void scatter(const PairBlock& b, int count, int t, ParticleStore& p, VerletList& list,
+             ForceBuffers& buffers)
+{
+  for (int l = 0; l < count; ++l) {
+    const std::size_t i = b.i[l], j = b.j[l];
+    const Vec3 f = lane_eigen(b.f, l);
+    p.force[i] += f;
+    buffers.force(t, j, p) -= f;
+    p.torque[i] += lane_eigen(b.ti, l);
+    buffers.torque(t, j, p) += lane_eigen(b.tj, l);
+    list.tangential(b.k[l]) = lane_eigen(b.ht, l);
+    list.rolling(b.k[l]) = lane_eigen(b.hr, l);
+  }
+}
+
+// Thread t's rows: marks which listed pairs touch, forgets the history of pairs that separated,
+// and stores the touching ones at the front of `touching`; returns their number.
+std::size_t collect_touching(const ParticleStore& p, VerletList& list, std::size_t begin,
+                             std::size_t end, std::vector<Touching>& touching)
+{
+  // Every pair is written and the count advances only for touching ones: about half the listed
+  // pairs touch, so a branch on it would mispredict often.  The buffer only grows, so that a step
+  // does not re-initialise it.
+  touching.resize(std::max(touching.size(), list.row_begin(end) - list.row_begin(begin)));
+  std::size_t n = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      const std::size_t j = list.partner(k);
+      const double rsum = ri + p.radius[j];
+      const bool touches = (xi - p.x[j]).squaredNorm() < rsum * rsum;
+      if (!touches && list.touching(k))
+        list.clear(k);
+      list.set_touching(k, touches);
+      touching[n] = {i, k};
+      n += touches ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 template <class Model, class Rolling>
 std::size_t contact_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
-                         ParticleStore& p, VerletList& list, double dt, ForceBuffers& buffers)
+                         ParticleStore& p, VerletList& list, double dt,
+                         ParticleContactWorkspace& work)
 {
   const std::size_t rows = list.n_rows();
   if (rows != p.n_owned())
     throw std::logic_error("compute_particle_contacts: the Verlet list is out of date");
   const int n_threads = threads_for(rows);
-  buffers.setup(n_threads, list, p);
+  work.buffers.setup(n_threads, list, p);
+  work.touching.resize(n_threads);
   std::size_t touching = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : touching)
   {
     const int t = omp_get_thread_num();
+    ForceBuffers& buffers = work.buffers;
+    std::vector<Touching>& mine = work.touching[t];
     buffers.start(t, p);
-    for (std::size_t i = buffers.begin(t); i < buffers.end(t); ++i) {
-      const Vec3 xi = p.x[i];
-      const double ri = p.radius[i];
-      for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-        const std::size_t j = list.partner(k);
-        const Vec3 d = xi - p.x[j];
-        const double rsum = ri + p.radius[j];
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= rsum * rsum) {
-          if (list.touching(k))
-            list.clear(k);
-          continue;
-        }
-        list.set_touching(k, true);
-        ++touching;
-        const double rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
-        const double dist = std::sqrt(dist2);
-        const Vec3 n = d * (1.0 / dist);
-        const double overlap = rsum - dist;
-        const double lever_i = ri - 0.5 * overlap, lever_j = rj - 0.5 * overlap;
-        const PairCoefficients& c = law.coefficients(p.material[i], p.material[j]);
-        ContactKinematics kin;
-        kin.n = n;
-        kin.overlap = overlap;
-        kin.r_eff = ri * rj / rsum;
-        kin.m_eff = mi * mj / (mi + mj);
-        kin.v_rel = p.v[i] - p.v[j] - (lever_i * p.omega[i] + lever_j * p.omega[j]).cross(n);
-        if constexpr (!std::is_same_v<Rolling, NoRollingResistance>) {
-          kin.omega_rel = p.omega[i] - p.omega[j];
-          // Ai et al. (2011): I_r^-1 = (I_i + m_i r_i^2)^-1 + (I_j + m_j r_j^2)^-1.
-          const double ii = p.inertia[i] + mi * ri * ri, ij = p.inertia[j] + mj * rj * rj;
-          kin.inertia_eff = ii * ij / (ii + ij);
-        }
-        if (c.cohesion != 0.0) {
-          // Radius of the intersection circle of two spheres.
-          const double q = dist2 - rj * rj + ri * ri;
-          kin.contact_radius2 = std::max(0.0, ri * ri - q * q / (4.0 * dist2));
-        }
-        const ContactResult r =
-            contact_force(model, rolling, c, kin, list.tangential(k), list.rolling(k), dt);
-        const Vec3 nxt = n.cross(r.tangential);
-        p.force[i] += r.force;
-        buffers.force(t, j, p) -= r.force;
-        p.torque[i] += r.rolling_torque - lever_i * nxt;
-        buffers.torque(t, j, p) -= r.rolling_torque + lever_j * nxt;
-      }
+    const std::size_t n = collect_touching(p, list, buffers.begin(t), buffers.end(t), mine);
+    touching = n;
+    PairBlock b;
+    for (std::size_t first = 0; first < n; first += lanes) {
+      const int count = static_cast<int>(std::min<std::size_t>(lanes, n - first));
+      gather(b, mine, first, count, law, p, list);
+      compute_block(model, rolling, b, dt);
+      scatter(b, count, t, p, list, buffers);
     }
 #pragma omp barrier
     buffers.finish(t, p);
@@ -82,11 +247,11 @@ std::size_t contact_loop(const Model& model, const Rolling& rolling, const Conta
 } // namespace
 
 std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,
-                                      double dt, ForceBuffers& buffers)
+                                      double dt, ParticleContactWorkspace& work)
 {
   return visit_contact_model(law.model, [&](const auto& model) {
     return visit_rolling_resistance(law.rolling, [&](const auto& rolling) {
-      return contact_loop(model, rolling, law, p, list, dt, buffers);
+      return contact_loop(model, rolling, law, p, list, dt, work);
     });
   });
 }

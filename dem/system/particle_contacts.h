@@ -7,6 +7,7 @@
 #include "dem/system/force_buffers.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace beltsim::dem {
 
@@ -17,11 +18,22 @@ struct ContactLaw
   const CoefficientTable& coefficients;
 };
 
+// Scratch space of the particle-contact loop, kept between steps so that no step allocates.
+struct ParticleContactWorkspace
+{
+  struct Touching
+  {
+    std::size_t row, pair; // particle i and index k of the listed pair
+  };
+  ForceBuffers buffers;
+  std::vector<std::vector<Touching>> touching; // per thread: the listed pairs in contact first
+};
+
 // Particle-particle contact forces over the half Verlet list: sets p.force and p.torque to them
 // (ghost slots included; fold them afterwards).  Updates the pair histories and returns the
 // number of touching pairs.
 std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,
-                                      double dt, ForceBuffers& buffers);
+                                      double dt, ParticleContactWorkspace& work);
 
 // Elastic energy stored in the touching pairs.
 double particle_contact_energy(const ContactLaw& law, const ParticleStore& p,

@@ -134,7 +134,7 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
       kin.omega_rel = p.omega[i];
       kin.inertia_eff = p.inertia[i] + p.mass[i] * r * r;
       kin.contact_radius2 = r * r - lever * lever; // cheap enough to set always
-      const ContactResult res =
+      const ContactResult<Vec3> res =
           contact_force(model, rolling, law.coefficients(p.material[i], walls.material(w.wall)),
                         kin, h.tangential, h.rolling, dt);
       w.force = res.force;
