@@ -113,8 +113,9 @@ double max_relative_difference(const std::vector<Vec3>& a, const std::vector<Vec
 
 // The force loop gathers touching pairs into blocks and computes one per SIMD lane.  Against the
 // same law applied pair by pair on Eigen vectors, for every model and rolling law, two materials
-// (one cohesive pair), blocks that end part-full, and pairs that separate, it must agree to
-// rounding: 1e-12 of the largest force (FMA contraction may differ between the two codes).
+// (one cohesive pair) or one, blocks that end part-full, and pairs that separate, it must agree to
+// rounding: 1e-12 of the largest force, torque or spring (FMA contraction may differ between the
+// two codes).
 TEST(ParticleContacts, VectorisedLoopMatchesTheLawPairByPair)
 {
   MaterialTable materials;
@@ -128,7 +129,7 @@ TEST(ParticleContacts, VectorisedLoopMatchesTheLawPairByPair)
 
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto random_vec = [&](double s) {
+  const auto random_vec = [&](double s) -> Vec3 {
     return Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * s;
   };
   // A jittered 4 x 4 x 4 lattice of spacing 2.9 mm with radii 1.4-1.55 mm: neighbours overlap
@@ -144,51 +145,59 @@ TEST(ParticleContacts, VectorisedLoopMatchesTheLawPairByPair)
     p.omega[i] = random_vec(200.0);
   }
   const double dt = 1e-6;
+  // The same lattice of one material.
+  ParticleStore one_material = p;
+  std::fill(one_material.material.begin(), one_material.material.end(), a);
 
-  for (ContactModelKind model_kind :
-       {ContactModelKind::hertz_mindlin, ContactModelKind::linear_spring_dashpot})
-    for (RollingModelKind rolling_kind :
-         {RollingModelKind::none, RollingModelKind::epsd, RollingModelKind::epsd2,
-          RollingModelKind::constant_torque}) {
-      const auto model = make_contact_model(model_kind);
-      const auto rolling = make_rolling_resistance(rolling_kind);
-      const CoefficientTable table(*model, materials);
-      VerletList list;
-      list.build(p, 2e-3);
-      ParticleContactWorkspace work;
-      std::vector<Vec3> ht(list.n_pairs(), Vec3::Zero()), hr(list.n_pairs(), Vec3::Zero());
-      // Three steps with moving particles, so that histories build up and some pairs separate.
-      ParticleStore moving = p;
-      std::size_t touching = 0, separated = 0;
-      for (int step = 0; step < 3; ++step) {
-        touching =
-            compute_particle_contacts({*model, rolling.get(), table}, moving, list, dt, work);
-        std::vector<Vec3> force(moving.size(), Vec3::Zero()), torque = force;
-        std::size_t expected = 0;
-        for (std::size_t i = 0; i < list.n_rows(); ++i)
-          for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-            const bool had = ht[k].squaredNorm() > 0.0;
-            visit_contact_model(*model, [&](const auto& m) {
-              visit_rolling_resistance(rolling.get(), [&](const auto& r) {
-                reference_pair(m, r, table, moving, i, list.partner(k), ht[k], hr[k], dt, force,
-                               torque);
+  for (const ParticleStore* scene : {&p, &one_material})
+    for (ContactModelKind model_kind :
+         {ContactModelKind::hertz_mindlin, ContactModelKind::linear_spring_dashpot})
+      for (RollingModelKind rolling_kind :
+           {RollingModelKind::none, RollingModelKind::epsd, RollingModelKind::epsd2,
+            RollingModelKind::constant_torque}) {
+        const auto model = make_contact_model(model_kind);
+        const auto rolling = make_rolling_resistance(rolling_kind);
+        const CoefficientTable table(*model, materials);
+        VerletList list;
+        list.build(p, 2e-3);
+        ParticleContactWorkspace work;
+        std::vector<Vec3> ht(list.n_pairs(), Vec3::Zero()), hr(list.n_pairs(), Vec3::Zero());
+        // Three steps with moving particles, so that histories build up and some pairs separate.
+        ParticleStore moving = *scene;
+        std::size_t touching = 0, separated = 0;
+        for (int step = 0; step < 3; ++step) {
+          touching =
+              compute_particle_contacts({*model, rolling.get(), table}, moving, list, dt, work);
+          std::vector<Vec3> force(moving.size(), Vec3::Zero()), torque = force;
+          std::size_t expected = 0;
+          std::vector<Vec3> kernel_ht(ht.size()), kernel_hr(hr.size());
+          for (std::size_t i = 0; i < list.n_rows(); ++i)
+            for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+              const bool had = ht[k].squaredNorm() > 0.0;
+              visit_contact_model(*model, [&](const auto& m) {
+                visit_rolling_resistance(rolling.get(), [&](const auto& r) {
+                  reference_pair(m, r, table, moving, i, list.partner(k), ht[k], hr[k], dt, force,
+                                 torque);
+                });
               });
-            });
-            expected += list.touching(k) ? 1 : 0;
-            separated += had && ht[k].squaredNorm() == 0.0 ? 1 : 0;
-            EXPECT_LE((list.tangential(k) - ht[k]).norm(), 1e-12 * (ht[k].norm() + 1e-12));
-            EXPECT_LE((list.rolling(k) - hr[k]).norm(), 1e-12 * (hr[k].norm() + 1e-12));
-          }
-        EXPECT_EQ(touching, expected);
-        EXPECT_LT(max_relative_difference(moving.force, force), 1e-12);
-        EXPECT_LT(max_relative_difference(moving.torque, torque), 1e-12);
-        for (std::size_t i = 0; i < moving.n_owned(); ++i)
-          moving.x[i] += 1e-4 * Vec3::UnitX() * static_cast<double>(i % 3);
+              expected += list.touching(k) ? 1 : 0;
+              separated += had && ht[k].squaredNorm() == 0.0 ? 1 : 0;
+              kernel_ht[k] = list.tangential(k);
+              kernel_hr[k] = list.rolling(k);
+            }
+          EXPECT_EQ(touching, expected);
+          EXPECT_LT(max_relative_difference(moving.force, force), 1e-12);
+          EXPECT_LT(max_relative_difference(moving.torque, torque), 1e-12);
+          EXPECT_LT(max_relative_difference(kernel_ht, ht), 1e-12);
+          if (rolling_kind == RollingModelKind::epsd || rolling_kind == RollingModelKind::epsd2)
+            EXPECT_LT(max_relative_difference(kernel_hr, hr), 1e-12);
+          for (std::size_t i = 0; i < moving.n_owned(); ++i)
+            moving.x[i] += 1e-4 * Vec3::UnitX() * static_cast<double>(i % 3);
+        }
+        EXPECT_GT(touching, 2u * 16u) << "several blocks of lanes";
+        EXPECT_NE(touching % 16, 0u) << "a part-full last block";
+        EXPECT_GT(separated, 0u);
       }
-      EXPECT_GT(touching, 2u * 16u) << "several blocks of lanes";
-      EXPECT_NE(touching % 16, 0u) << "a part-full last block";
-      EXPECT_GT(separated, 0u);
-    }
 }
 
 } // namespace beltsim::dem
