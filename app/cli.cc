@@ -28,10 +28,12 @@ struct Arguments
   std::optional<std::filesystem::path> output_dir;
   bool json = false;
   bool help = false;
+  bool check = false;
 };
 
 const char* usage =
     "usage: beltsim <command> [CASE.prm] [--set \"section/key=value\"]... [--output DIR] [--json]\n"
+    "       beltsim <command> [CASE.prm] [--set ...]... --check\n"
     "       beltsim <command> --help\n";
 
 Arguments parse_arguments(const std::vector<std::string>& args)
@@ -48,6 +50,8 @@ Arguments parse_arguments(const std::vector<std::string>& args)
       parsed.help = true;
     else if (arg == "--json")
       parsed.json = true;
+    else if (arg == "--check")
+      parsed.check = true;
     else if (arg == "--set")
       parsed.overrides.push_back(value(arg));
     else if (arg.rfind("--set=", 0) == 0)
@@ -106,6 +110,8 @@ void print_general_help(const std::vector<std::unique_ptr<Command>>& commands)
                "the file)\n"
                "  --output DIR           folder for every output (default out/<command>-<time>)\n"
                "  --json                 print a one-line JSON summary as the last line of stdout\n"
+               "  --check                validate the case and the overrides, run nothing, write "
+               "nothing\n"
                "\nUnits are SI; angles are in degrees. Parameters of each command:\n";
   for (const auto& command : commands)
     std::cout << "\n[" << command->name() << "]\n" << CaseParameters(*command).help();
@@ -145,6 +151,12 @@ int run(const std::vector<std::string>& argv)
   for (const auto& assignment : args.overrides)
     parameters.apply_override(assignment);
   command->parse_parameters(parameters.handler());
+  if (args.check) {
+    std::cout << "beltsim " << command->name() << ": "
+              << (args.case_file ? args.case_file->string() : std::string("the defaults"))
+              << " is valid\n";
+    return exit_success;
+  }
 
   // Only now, with the input known good, is anything written.
   const RunContext context{make_output_dir(args)};

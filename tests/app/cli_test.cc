@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 
 using beltsim::test::fresh_directory;
 using beltsim::test::run_beltsim;
@@ -129,11 +130,46 @@ TEST(Cli, HelpListsParametersWithUnitsAndDefaults)
 TEST(Cli, BareCaseNameSelectsABuiltInCase)
 {
   const auto run = run_beltsim("bench box --set \"settle steps=5\" --set \"timed steps=5\" --set "
-                               "threads=1 --json --output " + fresh_directory("bench_box"));
+                               "threads=1 --json --output " +
+                               fresh_directory("bench_box"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = run.summary();
   EXPECT_EQ(summary["particles"].get<int>(), 17820);
   EXPECT_EQ(summary["threads"].get<int>(), 1);
   EXPECT_GT(summary["particle_steps_per_s"].get<double>(), 0.0);
   EXPECT_EQ(run_beltsim("bench nonsense").exit_code, 2);
+}
+
+// Every case file shipped under cases/ (not the included material files) passes the full input
+// validation of its command, which the file name's prefix names; --check writes nothing.
+TEST(Cli, EveryShippedCaseIsValid)
+{
+  const std::map<std::string, std::string> command_of = {
+      {"theory_", "theory"}, {"rig_", "rig"}, {"belt_", "belt"}, {"calibrate_", "calibrate"}};
+  const std::string dir = fresh_directory("check_cases");
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(cases)) {
+    const std::string file = entry.path().filename().string();
+    if (entry.path().extension() != ".prm")
+      continue;
+    std::string command;
+    for (const auto& [prefix, name] : command_of)
+      if (file.rfind(prefix, 0) == 0)
+        command = name;
+    ASSERT_FALSE(command.empty()) << file << ": no command for this file name";
+    const auto r =
+        run_beltsim(command + " " + entry.path().string() + " --check --output " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+    EXPECT_NE(r.out.find("is valid"), std::string::npos) << file;
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out")) << "--check wrote an output folder";
+}
+
+TEST(Cli, CheckReportsBadInputLikeARun)
+{
+  const auto r = run_beltsim("rig " + cases + "rig_default.prm --set \"rig/frequency=-1\" --check");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rig/frequency"), std::string::npos) << r.err;
 }
