@@ -44,6 +44,18 @@ public:
   virtual Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const = 0;
 };
 
+// Implements the virtual torque() of a law through its compute_torque() (CRTP).
+template <class Law, RollingModelKind Kind>
+class RollingLaw : public RollingResistance
+{
+public:
+  RollingModelKind kind() const override { return Kind; }
+  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
+  {
+    return static_cast<const Law&>(*this).compute_torque(c, in, history);
+  }
+};
+
 template <class V>
 inline V rolling_velocity(const BasicRollingInput<V>& in)
 {
@@ -54,14 +66,9 @@ inline V rolling_velocity(const BasicRollingInput<V>& in)
 // EPSD type C (Ai, Chen, Rotter & Ooi 2011, Eqs. 11-17; Wensrich & Katterfeld 2012):
 //   k_r = 2.25 kn mu_r^2 R*^2,   M_k^{t+dt} = M_k^t - k_r omega_r dt,   |M_k| <= mu_r |F_n| R*,
 //   M_d = -eta_r 2 sqrt(I_r k_r) omega_r while the spring is below its limit.
-class Epsd final : public RollingResistance
+class Epsd final : public RollingLaw<Epsd, RollingModelKind::epsd>
 {
 public:
-  RollingModelKind kind() const override { return RollingModelKind::epsd; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
-  {
-    return compute_torque(c, in, history);
-  }
   template <class V>
   V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V& history) const
   {
@@ -81,14 +88,9 @@ public:
 // LIGGGHTS 3.8 `rolling_friction epsd2` (rolling_model_epsd2.h): the same elastic-plastic spring
 // as type C but with k_r = k_t R*^2 (k_t the tangential stiffness, 8 G* sqrt(R* d) for Hertz)
 // and no damper.  At mu_r = 0.3 this spring is about six times stiffer than type C's.
-class Epsd2 final : public RollingResistance
+class Epsd2 final : public RollingLaw<Epsd2, RollingModelKind::epsd2>
 {
 public:
-  RollingModelKind kind() const override { return RollingModelKind::epsd2; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
-  {
-    return compute_torque(c, in, history);
-  }
   template <class V>
   V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V& history) const
   {
@@ -104,14 +106,9 @@ public:
 };
 
 // Constant directional torque M = -mu_r |F_n| R* omega_r / |omega_r| (type A, Ai et al. 2011).
-class ConstantTorque final : public RollingResistance
+class ConstantTorque final : public RollingLaw<ConstantTorque, RollingModelKind::constant_torque>
 {
 public:
-  RollingModelKind kind() const override { return RollingModelKind::constant_torque; }
-  Vec3 torque(const PairCoefficients& c, const RollingInput& in, Vec3& history) const override
-  {
-    return compute_torque(c, in, history);
-  }
   template <class V>
   V compute_torque(const PairCoefficients& c, const BasicRollingInput<V>& in, V&) const
   {
