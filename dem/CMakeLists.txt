@@ -15,7 +15,6 @@ beltsim_plain_library(beltsim_dem SOURCES
   sensors/contact_monitor.cc
   sensors/load_profile.cc
   sensors/pressure_pad.cc
-  sensors/sensor.cc
   system/coefficient_table.cc
   system/dem_system.cc
   system/force_buffers.cc

@@ -62,14 +62,13 @@ VtuGrid wall_grid(const dem::SensorContext& c)
   }
   force.values.assign(3 * wall.values.size(), 0.0);
   pressure.values.assign(wall.values.size(), 0.0);
-  dem::for_each_wall_contact(c, [&](const dem::WallContactRecord& r) {
+  c.wall_contacts.for_each([&](const dem::WallContactRecord& r) {
     if (r.triangle < 0)
       return;
     const std::size_t cell = first[r.wall] + static_cast<std::size_t>(r.triangle);
     for (int d = 0; d < 3; ++d)
       force.values[3 * cell + d] -= r.force[d]; // the wall feels the opposite
-    // Compressive: the particle is pushed along the normal, away from the wall.
-    pressure.values[cell] += r.force.dot(r.normal) / c.walls.mesh(r.wall).area(r.triangle);
+    pressure.values[cell] += r.normal_force / c.walls.mesh(r.wall).area(r.triangle);
   });
   g.point_data = {std::move(velocity)};
   g.cell_data = {std::move(wall), std::move(force), std::move(pressure)};

@@ -32,14 +32,13 @@ void LoadProfile::record(const SensorContext& c)
   if (active.empty())
     return;
   std::vector<double> bins(s_.n_bins, 0.0);
-  for_each_wall_contact(c, [&](const WallContactRecord& r) {
+  c.wall_contacts.for_each([&](const WallContactRecord& r) {
     if (r.wall != s_.wall)
       return;
-    const SurfaceLoad load = surface_load(c.walls, r);
-    const double s = (load.reference_point - s_.origin).dot(s_.direction);
+    const double s = (r.reference_point - s_.origin).dot(s_.direction);
     const int b = static_cast<int>(std::floor(s / s_.bin_width));
     if (b >= 0 && b < s_.n_bins)
-      bins[b] += load.normal_force;
+      bins[b] += r.normal_force;
   });
   for (std::size_t w : active) {
     for (int b = 0; b < s_.n_bins; ++b)

@@ -22,12 +22,11 @@ bool PressurePad::contains(const Vec3& p) const
 void PressurePad::record(const SensorContext& c)
 {
   double force = 0.0;
-  for_each_wall_contact(c, [&](const WallContactRecord& r) {
+  c.wall_contacts.for_each([&](const WallContactRecord& r) {
     if (r.wall != s_.wall)
       return;
-    const SurfaceLoad load = surface_load(c.walls, r);
-    if (contains(load.reference_point))
-      force += load.normal_force;
+    if (contains(r.reference_point))
+      force += r.normal_force;
   });
   force_time_ += force * c.dt;
   elapsed_ += c.dt;

@@ -216,7 +216,8 @@ void DemSystem::compute_contact_forces()
 
 void DemSystem::apply_wall_forces()
 {
-  const WallContactCount count = apply_wall_contacts(law(), walls_, p_, s_.time_step, records_);
+  const WallContactCount count =
+      apply_wall_contacts(law(), walls_, p_, s_.time_step, wall_contacts_);
   wall_contact_count_ = count.contacts;
   wall_contacts_dropped_ += count.particles_over_limit;
   if (loads_.empty())
@@ -224,12 +225,10 @@ void DemSystem::apply_wall_forces()
   for (auto& l : loads_)
     if (l)
       l->begin_step();
-  for (std::size_t i = 0; i < p_.n_owned(); ++i)
-    for (int s = 0; s < p_.wall_contact_count[i]; ++s) {
-      const WallContactRecord& r = records_[i * ParticleStore::max_wall_contacts + s];
-      if (static_cast<std::size_t>(r.wall) < loads_.size() && loads_[r.wall])
-        loads_[r.wall]->add(walls_.mesh(r.wall), r.triangle, r.bary, -r.force);
-    }
+  wall_contacts_.for_each([&](const WallContactRecord& r) {
+    if (static_cast<std::size_t>(r.wall) < loads_.size() && loads_[r.wall])
+      loads_[r.wall]->add(walls_.mesh(r.wall), r.triangle, r.bary, -r.force);
+  });
   for (auto& l : loads_)
     if (l)
       l->end_step(time_, s_.time_step);
@@ -252,13 +251,7 @@ void DemSystem::record_sensors()
 {
   if (sensors_.empty())
     return;
-  wall_contact_slots_.clear();
-  for (std::size_t i = 0; i < p_.n_owned(); ++i)
-    for (int s = 0; s < p_.wall_contact_count[i]; ++s)
-      wall_contact_slots_.push_back(
-          static_cast<std::uint32_t>(i * ParticleStore::max_wall_contacts + s));
-  const SensorContext c{time_,          s_.time_step,       p_,
-                        walls_,         records_,           wall_contact_slots_,
+  const SensorContext c{time_,          s_.time_step,       p_, walls_, wall_contacts_,
                         pair_contacts_, wall_contact_count_};
   for (auto& s : sensors_)
     s->record(c);
@@ -275,12 +268,10 @@ double DemSystem::kinetic_energy() const
 double DemSystem::elastic_energy() const
 {
   double e = particle_contact_energy(law(), p_, list_);
-  for (std::size_t i = 0; i < p_.n_owned(); ++i)
-    for (int s = 0; s < p_.wall_contact_count[i]; ++s) {
-      const WallContactRecord& r = records_[i * ParticleStore::max_wall_contacts + s];
-      e += model_->elastic_energy(coefficients_(p_.material[i], walls_.material(r.wall)), r.overlap,
-                                  p_.radius[i]);
-    }
+  wall_contacts_.for_each([&](const WallContactRecord& r) {
+    e += model_->elastic_energy(coefficients_(p_.material[r.particle], walls_.material(r.wall)),
+                                r.overlap, p_.radius[r.particle]);
+  });
   return e;
 }
 

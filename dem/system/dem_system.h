@@ -64,7 +64,7 @@ public:
   // Particle-steps in which a particle touched more walls than it has contact slots
   // (ParticleStore::max_wall_contacts); the extra contacts were left out.  Should stay 0.
   std::size_t wall_contacts_dropped() const { return wall_contacts_dropped_; }
-  const std::vector<WallContactRecord>& wall_contacts() const { return records_; }
+  const WallContactList& wall_contacts() const { return wall_contacts_; }
   double kinetic_energy() const;
   // Elastic energy stored in all particle and wall contacts.
   double elastic_energy() const;
@@ -105,8 +105,7 @@ private:
   std::vector<std::unique_ptr<Sensor>> sensors_;
   VerletList list_;
   ParticleContactWorkspace contact_work_;
-  std::vector<WallContactRecord> records_;
-  std::vector<std::uint32_t> wall_contact_slots_; // for the sensors, see SensorContext
+  WallContactList wall_contacts_;
 
   double time_ = 0.0;
   long steps_ = 0;

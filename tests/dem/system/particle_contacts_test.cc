@@ -189,8 +189,9 @@ TEST(ParticleContacts, VectorisedLoopMatchesTheLawPairByPair)
           EXPECT_LT(max_relative_difference(moving.force, force), 1e-12);
           EXPECT_LT(max_relative_difference(moving.torque, torque), 1e-12);
           EXPECT_LT(max_relative_difference(kernel_ht, ht), 1e-12);
-          if (rolling_kind == RollingModelKind::epsd || rolling_kind == RollingModelKind::epsd2)
+          if (rolling_kind == RollingModelKind::epsd || rolling_kind == RollingModelKind::epsd2) {
             EXPECT_LT(max_relative_difference(kernel_hr, hr), 1e-12);
+          }
           for (std::size_t i = 0; i < moving.n_owned(); ++i)
             moving.x[i] += 1e-4 * Vec3::UnitX() * static_cast<double>(i % 3);
         }
