@@ -143,7 +143,7 @@ void DemSystem::update_neighbours()
 {
   const double particle_move = list_.max_displacement(p_);
   // A pair can close the skin from both sides, a particle and a wall likewise.
-  if (rebuild_requested_ || 2.0 * particle_move > s_.skin ||
+  if (rebuild_requested_ || !walls_.candidates_current() || 2.0 * particle_move > s_.skin ||
       particle_move + walls_.max_displacement() > s_.skin)
     rebuild_neighbours();
   else

@@ -5,6 +5,7 @@
 #include "dem/core/parallel.h"
 #include "dem/walls/mesh_contact.h"
 
+#include <algorithm>
 #include <array>
 #include <omp.h>
 #include <vector>
@@ -30,27 +31,31 @@ WallContactHistory* matching_history(std::array<WallContactHistory, max_contacts
   return nullptr;
 }
 
-// Particle ranges of equal expected cost per thread.  A particle in contact with walls costs far
-// more than one far from them, and in cell order such particles cluster (the floor's layer comes
-// first), so equal counts would leave one thread waiting.  Each particle's result is independent
-// of the partition, which is therefore free to change from step to step.
-std::vector<std::size_t> balanced_ranges(const ParticleStore& p, int n_threads)
+// Ranges of the near particles with equal expected cost per thread.  A particle in contact with
+// walls costs far more than one only near them, and in cell order such particles cluster (the
+// floor's layer comes first), so equal counts would leave one thread waiting.  Each particle's
+// result is independent of the partition, which is therefore free to change from step to step.
+std::vector<std::size_t> balanced_ranges(const ParticleStore& p,
+                                         const std::vector<std::size_t>& near, int n_threads)
 {
-  const std::size_t n = p.n_owned();
+  const std::size_t n = near.size();
   std::vector<std::size_t> cuts(n_threads + 1, n);
   cuts[0] = 0;
   if (n_threads == 1)
     return cuts;
-  constexpr std::size_t contact_cost = 8; // in units of a particle with no wall nearby
+  constexpr std::size_t contact_cost = 8; // in units of a near particle without contact
+  const auto cost = [&](std::size_t k) {
+    return 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[near[k]]);
+  };
   std::size_t total = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    total += 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[i]);
-  std::size_t sum = 0, i = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    total += cost(k);
+  std::size_t sum = 0, k = 0;
   for (int t = 1; t < n_threads; ++t) {
     const std::size_t target = total * static_cast<std::size_t>(t) / n_threads;
-    for (; i < n && sum < target; ++i)
-      sum += 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[i]);
-    cuts[t] = i;
+    for (; k < n && sum < target; ++k)
+      sum += cost(k);
+    cuts[t] = k;
   }
   return cuts;
 }
@@ -76,9 +81,10 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
                            const WallSet& walls, ParticleStore& p, double dt,
                            WallContactList& contacts)
 {
-  const std::size_t n = p.n_owned();
+  const std::vector<std::size_t>& near = walls.near_particles();
+  const std::size_t n = near.size();
   const int n_threads = threads_for(n);
-  const std::vector<std::size_t> cuts = balanced_ranges(p, n_threads);
+  const std::vector<std::size_t> cuts = balanced_ranges(p, near, n_threads);
   contacts.set_blocks(n_threads);
   std::size_t dropped = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : dropped)
@@ -88,14 +94,15 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
     out.clear();
     std::array<WallContactRecord, max_contacts> rec;
     std::array<Vec3, max_contacts> wall_velocity;
-    for (std::size_t i = cuts[t]; i < cuts[t + 1]; ++i) {
-      // The history slots of particles near walls are far apart in memory: fetch them ahead.
-      if (const std::size_t ahead = i + history_prefetch_distance;
-          ahead < n && p.wall_contact_count[ahead] > 0) {
+    for (std::size_t k = cuts[t]; k < cuts[t + 1]; ++k) {
+      // The history slots of the near particles are far apart in memory: fetch them ahead.
+      if (k + history_prefetch_distance < n) {
+        const std::size_t ahead = near[k + history_prefetch_distance];
         const WallContactHistory* h = &p.wall_contacts[ahead * max_contacts];
         __builtin_prefetch(h);
-        __builtin_prefetch(h + p.wall_contact_count[ahead] - 1);
+        __builtin_prefetch(h + std::max(p.wall_contact_count[ahead], 1) - 1);
       }
+      const std::size_t i = near[k];
       int count = 0;
       const Vec3 c = p.x[i];
       const double r = p.radius[i];

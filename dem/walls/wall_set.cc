@@ -12,6 +12,7 @@ int WallSet::add_plane(const PlaneWall& w)
   planes_.push_back(p);
   plane_ids_.push_back(size());
   entries_.push_back({false, planes_.size() - 1});
+  candidates_current_ = false;
   return size() - 1;
 }
 
@@ -21,6 +22,7 @@ int WallSet::add_mesh(TriangleMesh mesh)
   mesh_ids_.push_back(size());
   candidates_.emplace_back();
   entries_.push_back({true, meshes_.size() - 1});
+  candidates_current_ = false;
   return size() - 1;
 }
 
@@ -57,6 +59,17 @@ void WallSet::rebuild_candidates(const ParticleStore& p, const LinkedCells& cell
     candidates_[m].build(meshes_[m], p, cells, skin);
     meshes_[m].mark_positions();
   }
+  near_.clear();
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const double reach = p.radius[i] + skin;
+    const bool near = std::any_of(planes_.begin(), planes_.end(),
+                                  [&](const PlaneWall& w) { return w.distance(p.x[i]) < reach; }) ||
+                      std::any_of(candidates_.begin(), candidates_.end(),
+                                  [&](const MeshCandidates& c) { return c.row_size(i) > 0; });
+    if (near)
+      near_.push_back(i);
+  }
+  candidates_current_ = true;
 }
 
 } // namespace beltsim::dem

@@ -34,7 +34,13 @@ public:
   void move_to(double t);
   // Largest mesh vertex displacement since the last rebuild_candidates().
   double max_displacement() const;
+  // Rebuilds the mesh candidates and the near particles for the current particle positions.
   void rebuild_candidates(const ParticleStore& p, const LinkedCells& cells, double skin);
+  // False once a wall was added after the last rebuild_candidates().
+  bool candidates_current() const { return candidates_current_; }
+  // The owned particles, in index order, within their radius plus the skin of some wall at the
+  // last rebuild: until the next one only they can touch a wall, and in a bulk they are few.
+  const std::vector<std::size_t>& near_particles() const { return near_; }
 
 private:
   struct Entry
@@ -50,6 +56,8 @@ private:
   std::vector<TriangleMesh> meshes_;
   std::vector<int> mesh_ids_;
   std::vector<MeshCandidates> candidates_;
+  std::vector<std::size_t> near_;
+  bool candidates_current_ = false;
 };
 
 } // namespace beltsim::dem

@@ -68,4 +68,28 @@ TEST(WallContacts, ContactsBeyondTheSlotsAreCountedNotSilentlyLost)
   EXPECT_EQ(over_limit_after_one_step(6), 2u);
 }
 
+TEST(WallContacts, WallsAddedDuringARunAndParticlesThatReachAWallAreSeen)
+{
+  // Only particles near a wall at the last neighbour rebuild are checked against walls: a wall
+  // added later, and a particle that was far from every wall, must still be caught.
+  DemSettings s = test::quiet_settings(1e-5);
+  s.gravity = Vec3(0, 0, -9.81);
+  DemSystem dem(s, test::single_material(test::pair_properties(0.5, 0.6)));
+  dem.walls().add_plane({Vec3::Zero(), Vec3::UnitZ(), 0, Vec3::Zero()});
+  const double r = 2.5e-3;
+  dem.add_particle(Vec3(0, 0, 0.05), r, 0); // falls 0.05 m onto the floor in about 0.1 s
+  dem.run(10);
+  EXPECT_EQ(dem.wall_contact_count(), 0u);
+  const double top = dem.particles().x[0].z() + r;
+  dem.walls().add_plane({Vec3(0, 0, top - 1e-6), -Vec3::UnitZ(), 0, Vec3::Zero()});
+  dem.step();
+  EXPECT_EQ(dem.wall_contact_count(), 1u) << "the ceiling added during the run";
+  EXPECT_LT(dem.particles().force[0].z(), 0.0);
+  dem.walls().plane(1).point.z() = 1.0; // lifted clear again
+  dem.request_rebuild();
+  dem.run(50000); // bounces die out (e = 0.6) well within 0.5 s
+  EXPECT_EQ(dem.wall_contact_count(), 1u) << "the floor, reached from far away";
+  EXPECT_NEAR(dem.particles().x[0].z(), r, 1e-4);
+}
+
 } // namespace beltsim::dem
