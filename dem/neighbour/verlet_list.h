@@ -44,6 +44,9 @@ public:
   Vec3& rolling(std::size_t k) { return rolling_[k]; }
   bool touching(std::size_t k) const { return touching_[k] != 0; }
   void set_touching(std::size_t k, bool t) { touching_[k] = t; }
+  // Raw views for the force loop's scan over every listed pair.
+  const std::size_t* partners() const { return partner_.data(); }
+  unsigned char* touching_flags() { return touching_.data(); }
   // Forgets the history of pair k (its contact ended).
   void clear(std::size_t k)
   {

@@ -141,19 +141,11 @@ void compute_block(const Model& model, const Rolling& rolling, PairBlock& b, dou
     pair_contact(model, rolling, b, l, dt);
 }
 
-// Loads pairs [first, first + count) of `touching` into b, padding up to the full width.
-using Touching = ParticleContactWorkspace::Touching;
-
-void gather(PairBlock& b, const std::vector<Touching>& touching, std::size_t first, int count,
-            const ContactLaw& law, const ParticleStore& p, VerletList& list)
+// Completes the lanes whose pair (i, j, k) and separation d the scan has set.
+void gather(PairBlock& b, const ContactLaw& law, const ParticleStore& p, VerletList& list)
 {
   for (int l = 0; l < lanes; ++l) {
-    const auto [i, k] = touching[first + std::min(l, count - 1)];
-    const std::size_t j = list.partner(k);
-    b.i[l] = i;
-    b.j[l] = j;
-    b.k[l] = k;
-    set_lane(b.d, l, p.x[i] - p.x[j]);
+    const std::size_t i = b.i[l], j = b.j[l], k = b.k[l];
     set_lane(b.dv, l, p.v[i] - p.v[j]);
     set_lane(b.wi, l, p.omega[i]);
     set_lane(b.wj, l, p.omega[j]);
@@ -184,29 +176,68 @@ void scatter(const PairBlock& b, int count, int t, ParticleStore& p, VerletList&
   }
 }
 
-// Thread t's rows: marks which listed pairs touch, forgets the history of pairs that separated,
-// and stores the touching ones at the front of `touching`; returns their number.
-std::size_t collect_touching(const ParticleStore& p, VerletList& list, std::size_t begin,
-                             std::size_t end, std::vector<Touching>& touching)
+// Thread t's rows in one pass: marks which listed pairs touch, forgets the history of pairs that
+// separated, and fills blocks with the touching ones, computing and scattering each block as it
+// fills; returns the number of touching pairs.
+template <class Model, class Rolling>
+std::size_t thread_contacts(const Model& model, const Rolling& rolling, const ContactLaw& law,
+                            ParticleStore& p, VerletList& list, double dt, int t,
+                            ForceBuffers& buffers)
 {
-  // Every pair is written and the count advances only for touching ones: about half the listed
-  // pairs touch, so a branch on it would mispredict often.  The buffer only grows, so that a step
-  // does not re-initialise it.
-  touching.resize(std::max(touching.size(), list.row_begin(end) - list.row_begin(begin)));
+  // Local raw pointers: the flags are bytes, which may alias anything, so through the containers
+  // every base pointer would be reloaded for each pair.
+  const double* x = p.x.data()->data();
+  const double* radius = p.radius.data();
+  const std::size_t* partner = list.partners();
+  unsigned char* flag = list.touching_flags();
+  PairBlock b;
+  int filled = 0;
   std::size_t n = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
-    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-      const std::size_t j = list.partner(k);
-      const double rsum = ri + p.radius[j];
-      const bool touches = (xi - p.x[j]).squaredNorm() < rsum * rsum;
-      if (!touches && list.touching(k))
+  const auto flush = [&](int count) {
+    gather(b, law, p, list);
+    compute_block(model, rolling, b, dt);
+    scatter(b, count, t, p, list, buffers);
+  };
+  for (std::size_t i = buffers.begin(t); i < buffers.end(t); ++i) {
+    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = radius[i];
+    const std::size_t k_end = list.row_end(i);
+    for (std::size_t k = list.row_begin(i); k < k_end; ++k) {
+      const std::size_t j = partner[k];
+      const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
+      const double rsum = ri + radius[j];
+      // About half the listed pairs touch, so a branch on it would mispredict often: every pair
+      // is written to the next free lane, which is taken only by a touching one.  A contact that
+      // ended is rare.
+      const bool touches = dx * dx + dy * dy + dz * dz < rsum * rsum;
+      const bool ended = flag[k] > static_cast<unsigned char>(touches);
+      flag[k] = touches;
+      b.i[filled] = i;
+      b.j[filled] = j;
+      b.k[filled] = k;
+      b.d[filled] = dx;
+      b.d[lanes + filled] = dy;
+      b.d[2 * lanes + filled] = dz;
+      filled += touches;
+      if (ended) [[unlikely]]
         list.clear(k);
-      list.set_touching(k, touches);
-      touching[n] = {i, k};
-      n += touches ? 1 : 0;
+      if (filled == lanes) {
+        flush(lanes);
+        n += lanes;
+        filled = 0;
+      }
     }
+  }
+  if (filled > 0) {
+    // A short last block repeats its last pair in the spare lanes.
+    for (int l = filled; l < lanes; ++l) {
+      b.i[l] = b.i[filled - 1];
+      b.j[l] = b.j[filled - 1];
+      b.k[l] = b.k[filled - 1];
+      for (int c = 0; c < 3; ++c)
+        b.d[c * lanes + l] = b.d[c * lanes + filled - 1];
+    }
+    flush(filled);
+    n += static_cast<std::size_t>(filled);
   }
   return n;
 }
@@ -221,25 +252,14 @@ std::size_t contact_loop(const Model& model, const Rolling& rolling, const Conta
     throw std::logic_error("compute_particle_contacts: the Verlet list is out of date");
   const int n_threads = threads_for(rows);
   work.buffers.setup(n_threads, list, p);
-  work.touching.resize(n_threads);
   std::size_t touching = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : touching)
   {
     const int t = omp_get_thread_num();
-    ForceBuffers& buffers = work.buffers;
-    std::vector<Touching>& mine = work.touching[t];
-    buffers.start(t, p);
-    const std::size_t n = collect_touching(p, list, buffers.begin(t), buffers.end(t), mine);
-    touching = n;
-    PairBlock b;
-    for (std::size_t first = 0; first < n; first += lanes) {
-      const int count = static_cast<int>(std::min<std::size_t>(lanes, n - first));
-      gather(b, mine, first, count, law, p, list);
-      compute_block(model, rolling, b, dt);
-      scatter(b, count, t, p, list, buffers);
-    }
+    work.buffers.start(t, p);
+    touching = thread_contacts(model, rolling, law, p, list, dt, t, work.buffers);
 #pragma omp barrier
-    buffers.finish(t, p);
+    work.buffers.finish(t, p);
   }
   return touching;
 }

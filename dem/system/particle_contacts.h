@@ -21,12 +21,7 @@ struct ContactLaw
 // Scratch space of the particle-contact loop, kept between steps so that no step allocates.
 struct ParticleContactWorkspace
 {
-  struct Touching
-  {
-    std::size_t row, pair; // particle i and index k of the listed pair
-  };
   ForceBuffers buffers;
-  std::vector<std::vector<Touching>> touching; // per thread: the listed pairs in contact first
 };
 
 // Particle-particle contact forces over the half Verlet list: sets p.force and p.torque to them
