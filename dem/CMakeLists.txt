@@ -2,6 +2,7 @@
 beltsim_plain_library(beltsim_dem SOURCES
   bench/box_benchmark.cc
   contact/contact_model.cc
+  core/adaptive_partition.cc
   contact/hertz_mindlin.cc
   contact/linear_spring_dashpot.cc
   contact/restitution.cc

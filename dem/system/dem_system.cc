@@ -217,7 +217,7 @@ void DemSystem::compute_contact_forces()
 void DemSystem::apply_wall_forces()
 {
   const WallContactCount count =
-      apply_wall_contacts(law(), walls_, p_, s_.time_step, wall_contacts_);
+      apply_wall_contacts(law(), walls_, p_, s_.time_step, wall_contacts_, wall_partition_);
   wall_contact_count_ = count.contacts;
   wall_contacts_dropped_ += count.particles_over_limit;
   if (loads_.empty())

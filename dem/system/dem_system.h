@@ -106,6 +106,7 @@ private:
   VerletList list_;
   ParticleContactWorkspace contact_work_;
   WallContactList wall_contacts_;
+  AdaptivePartition wall_partition_;
 
   double time_ = 0.0;
   long steps_ = 0;

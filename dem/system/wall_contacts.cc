@@ -31,33 +31,13 @@ WallContactHistory* matching_history(std::array<WallContactHistory, max_contacts
   return nullptr;
 }
 
-// Ranges of the near particles with equal expected cost per thread.  A particle in contact with
+// Expected cost of near particle k, in units of one without contact.  A particle in contact with
 // walls costs far more than one only near them, and in cell order such particles cluster (the
-// floor's layer comes first), so equal counts would leave one thread waiting.  Each particle's
-// result is independent of the partition, which is therefore free to change from step to step.
-std::vector<std::size_t> balanced_ranges(const ParticleStore& p,
-                                         const std::vector<std::size_t>& near, int n_threads)
+// floor's layer comes first), so equal counts would leave one thread waiting.
+double wall_cost(const ParticleStore& p, const std::vector<std::size_t>& near, std::size_t k)
 {
-  const std::size_t n = near.size();
-  std::vector<std::size_t> cuts(n_threads + 1, n);
-  cuts[0] = 0;
-  if (n_threads == 1)
-    return cuts;
-  constexpr std::size_t contact_cost = 8; // in units of a near particle without contact
-  const auto cost = [&](std::size_t k) {
-    return 1 + contact_cost * static_cast<std::size_t>(p.wall_contact_count[near[k]]);
-  };
-  std::size_t total = 0;
-  for (std::size_t k = 0; k < n; ++k)
-    total += cost(k);
-  std::size_t sum = 0, k = 0;
-  for (int t = 1; t < n_threads; ++t) {
-    const std::size_t target = total * static_cast<std::size_t>(t) / n_threads;
-    for (; k < n && sum < target; ++k)
-      sum += cost(k);
-    cuts[t] = k;
-  }
-  return cuts;
+  constexpr double contact_cost = 8.0;
+  return 1.0 + contact_cost * p.wall_contact_count[near[k]];
 }
 
 // Where a contact sits on the unmoved wall and the compressive force it puts on the wall surface.
@@ -79,17 +59,20 @@ void set_surface_load(const WallSet& walls, WallContactRecord& r)
 template <class Model, class Rolling>
 WallContactCount wall_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
                            const WallSet& walls, ParticleStore& p, double dt,
-                           WallContactList& contacts)
+                           WallContactList& contacts, AdaptivePartition& partition)
 {
   const std::vector<std::size_t>& near = walls.near_particles();
   const std::size_t n = near.size();
   const int n_threads = threads_for(n);
-  const std::vector<std::size_t> cuts = balanced_ranges(p, near, n_threads);
+  // Each particle's result is independent of the partition, which can follow the timings.
+  const std::vector<std::size_t>& cuts =
+      partition.cut(n, n_threads, [&](std::size_t k) { return wall_cost(p, near, k); });
   contacts.set_blocks(n_threads);
   std::size_t dropped = 0;
 #pragma omp parallel num_threads(n_threads) reduction(+ : dropped)
   {
     const int t = omp_get_thread_num();
+    const double start = omp_get_wtime();
     std::vector<WallContactRecord>& out = contacts.block(t);
     out.clear();
     std::array<WallContactRecord, max_contacts> rec;
@@ -192,6 +175,7 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
       }
       p.wall_contact_count[i] = count;
     }
+    partition.record(t, omp_get_wtime() - start);
   }
   return {contacts.size(), dropped};
 }
@@ -199,11 +183,12 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
 } // namespace
 
 WallContactCount apply_wall_contacts(const ContactLaw& law, const WallSet& walls, ParticleStore& p,
-                                     double dt, WallContactList& contacts)
+                                     double dt, WallContactList& contacts,
+                                     AdaptivePartition& partition)
 {
   return visit_contact_model(law.model, [&](const auto& model) {
     return visit_rolling_resistance(law.rolling, [&](const auto& rolling) {
-      return wall_loop(model, rolling, law, walls, p, dt, contacts);
+      return wall_loop(model, rolling, law, walls, p, dt, contacts, partition);
     });
   });
 }

@@ -1,5 +1,6 @@
 # Tests of the DEM engine, one executable per concept, named like the file under test.
 set(dem_tests
+  core/adaptive_partition
   particles/size_distribution
   contact/restitution
   contact/hertz_mindlin

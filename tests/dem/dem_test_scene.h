@@ -33,6 +33,15 @@ inline DemSettings quiet_settings(double dt = 1e-6)
   return s;
 }
 
+// Positions of the owned particles indexed by particle id, so runs that sort differently compare.
+inline std::vector<Vec3> positions_by_id(const DemSystem& dem)
+{
+  std::vector<Vec3> x(dem.particles().n_owned());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[dem.particles().id[i]] = dem.particles().x[i];
+  return x;
+}
+
 // Runs until `done` holds or max_steps pass; returns whether done held.
 template <class F>
 bool run_until(DemSystem& dem, long max_steps, F&& done)

@@ -30,10 +30,7 @@ std::vector<Vec3> positions_after_run(int threads)
   }
   dem.run(150);
   EXPECT_GT(dem.pair_contacts(), 500u);
-  std::vector<Vec3> x(dem.particles().n_owned());
-  for (std::size_t i = 0; i < x.size(); ++i)
-    x[dem.particles().id[i]] = dem.particles().x[i];
-  return x;
+  return test::positions_by_id(dem);
 }
 
 } // namespace

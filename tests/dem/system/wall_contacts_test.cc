@@ -3,6 +3,7 @@
 #include "dem/system/wall_contacts.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 namespace beltsim::dem {
 
@@ -90,6 +91,47 @@ TEST(WallContacts, WallsAddedDuringARunAndParticlesThatReachAWallAreSeen)
   dem.run(50000); // bounces die out (e = 0.6) well within 0.5 s
   EXPECT_EQ(dem.wall_contact_count(), 1u) << "the floor, reached from far away";
   EXPECT_NEAR(dem.particles().x[0].z(), r, 1e-4);
+}
+
+namespace {
+
+// 2,500 spheres on a floor, apart from each other (no pair contacts), under a lid sliding over the
+// back half: every sphere is near a wall, so the wall loop runs on all threads.  Positions after
+// `steps` steps on `threads` threads, by particle id.
+std::vector<Vec3> wall_only_run(int threads, long steps)
+{
+  omp_set_num_threads(threads);
+  DemSettings s = test::quiet_settings(2e-6);
+  s.gravity = Vec3(0, 0, -9.81);
+  DemSystem dem(s, test::single_material(test::pair_properties(0.5, 0.5, 0.2)));
+  const double r = 2e-3, pitch = 5e-3;
+  dem.walls().add_plane({Vec3::Zero(), Vec3::UnitZ(), 0, Vec3::Zero()});
+  TriangleMesh lid = test::flat_grid(-0.01, 0.26, 0.12, 0.26, 2.0 * r - 2e-5, 27, 14);
+  lid.set_surface_velocity(Vec3(0.2, 0.1, 0));
+  dem.walls().add_mesh(std::move(lid));
+  for (int a = 0; a < 50; ++a)
+    for (int b = 0; b < 50; ++b) {
+      dem.add_particle(Vec3(pitch * a, pitch * b, r - 1e-5 * ((a * 7 + b * 3) % 5)), r, 0);
+      dem.particles().v.back() = Vec3(0.05 * ((a + b) % 3 - 1), 0.02 * (a % 4), 0.0);
+    }
+  dem.run(steps);
+  EXPECT_EQ(dem.pair_contacts(), 0u);
+  EXPECT_GT(dem.wall_contact_count(), 2500u);
+  return test::positions_by_id(dem);
+}
+
+} // namespace
+
+TEST(WallContacts, ResultsDoNotDependOnTheThreadsOrOnHowTheParticlesAreShared)
+{
+  // The wall loop shares the particles by measured thread times, which differ from run to run;
+  // each particle's wall forces must not depend on it.
+  const int before = omp_get_max_threads();
+  const std::vector<Vec3> serial = wall_only_run(1, 400), threaded = wall_only_run(2, 400);
+  omp_set_num_threads(before);
+  ASSERT_EQ(serial.size(), threaded.size());
+  for (std::size_t i = 0; i < serial.size(); ++i)
+    ASSERT_EQ(serial[i], threaded[i]) << "particle " << i;
 }
 
 } // namespace beltsim::dem
