@@ -13,9 +13,11 @@ add_library(beltsim_app STATIC
   parameters/material_parameters.cc
   parameters/pad_parameters.cc
   parameters/rig_parameters.cc
+  parameters/shear_parameters.cc
   parameters/snapshot_parameters.cc
   parameters/trough_parameters.cc
   rig_command.cc
+  shear_command.cc
   theory_command.cc)
 target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)

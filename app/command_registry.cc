@@ -4,6 +4,7 @@
 #include "app/belt_command.h"
 #include "app/calibrate_command.h"
 #include "app/rig_command.h"
+#include "app/shear_command.h"
 #include "app/theory_command.h"
 
 namespace beltsim::app {
@@ -17,6 +18,7 @@ std::vector<std::unique_ptr<Command>> make_commands()
   commands.push_back(std::make_unique<BeltCommand>());
   commands.push_back(std::make_unique<RigCommand>());
   commands.push_back(std::make_unique<CalibrateCommand>());
+  commands.push_back(std::make_unique<ShearCommand>());
   return commands;
 }
 

@@ -3,5 +3,6 @@
 beltsim_plain_library(beltsim_calibration SOURCES
   heap_slope.cc
   lifted_cylinder_test.cc
+  periodic_shear_test.cc
   repose_calibration.cc)
 target_link_libraries(beltsim_calibration PUBLIC beltsim_dem)

@@ -1,0 +1,125 @@
+#include "app/shear_command.h"
+
+#include "app/input_error.h"
+#include "output/atomic_file.h"
+#include "output/plot_script.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+namespace beltsim::app {
+namespace {
+
+constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
+
+// Material ids of the shear cell.
+constexpr calibration::PeriodicShearMaterials scene_ids{0, 1, 2};
+
+} // namespace
+
+void ShearCommand::declare_parameters(dealii::ParameterHandler& prm) const
+{
+  MaterialParameters::declare(prm);
+  DemParameters::declare(prm);
+  ShearParameters::declare(prm);
+}
+
+void ShearCommand::parse_parameters(dealii::ParameterHandler& prm)
+{
+  material_.parse(prm);
+  dem_.parse(prm);
+  shear_.parse(prm);
+  const double d_max = dem::make_size_distribution(material_.size_distribution)->max_diameter();
+  const auto& t = shear_.test;
+  if (std::min({t.length, t.width, t.height}) < 5 * d_max)
+    throw InputError("shear/cell length, shear/cell width and shear/fill height must each be at "
+                     "least 5 particle diameters (" +
+                     std::to_string(5 * d_max) + " m)");
+}
+
+nlohmann::json ShearCommand::run(const RunContext& context)
+{
+  const int threads = dem_.apply_threads();
+  // The plates are as rough as the material itself; the side walls are smooth, so that they
+  // carry no shear.
+  dem::MaterialTable materials;
+  const dem::Material solid = material_.particle_material();
+  const dem::PairProperties pair = material_.particle_pair();
+  dem::PairProperties smooth = pair;
+  smooth.friction = 0.0;
+  smooth.rolling_friction = 0.0;
+  smooth.cohesion_energy_density = 0.0;
+  materials.add(solid, pair);
+  materials.add({"plate", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
+  materials.add({"side wall", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
+  for (int m = 0; m < 3; ++m)
+    materials.set_pair(scene_ids.side_wall, m, smooth);
+
+  nlohmann::json tests = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << "normal_stress_target_Pa,displacement_m,shear_stress_Pa,normal_stress_Pa,"
+         "sample_height_m\n";
+  double s_tau_sigma = 0.0, s_sigma2 = 0.0;
+  std::size_t particles = 0;
+  for (const double stress : shear_.normal_stresses) {
+    calibration::PeriodicShearSettings test = shear_.test;
+    test.normal_stress = stress;
+    test.seed = dem_.seed;
+    const calibration::PeriodicShearResult r = calibration::run_periodic_shear(
+        test, dem_.settings, materials, scene_ids, material_.size_distribution, &std::cerr);
+    particles = r.particles;
+    const double tau = r.friction_coefficient * r.normal_stress;
+    s_tau_sigma += tau * r.normal_stress;
+    s_sigma2 += r.normal_stress * r.normal_stress;
+    std::cerr << "shear: " << stress << " Pa: tan phi = " << r.friction_coefficient << " +- "
+              << r.friction_spread << ", inertial number " << r.inertial_number << " ("
+              << r.particles << " particles, " << r.wall_seconds << " s)\n";
+    nlohmann::json trace = nlohmann::json::array();
+    for (const auto& p : r.trace) {
+      csv << stress << "," << p.displacement << "," << p.shear_stress << "," << p.normal_stress
+          << "," << p.sample_height << "\n";
+      trace.push_back({p.displacement, p.shear_stress, p.normal_stress});
+    }
+    tests.push_back({{"normal_stress_target_Pa", stress},
+                     {"normal_stress_Pa", r.normal_stress},
+                     {"shear_stress_Pa", tau},
+                     {"friction_coefficient", r.friction_coefficient},
+                     {"friction_spread", r.friction_spread},
+                     {"friction_angle_deg", std::atan(r.friction_coefficient) * degrees_per_radian},
+                     {"inertial_number", r.inertial_number},
+                     {"sample_height_m", r.trace.back().sample_height},
+                     {"trace_displacement_shear_normal", trace}});
+  }
+  // Cohesionless Mohr-Coulomb line through the origin, least squares over the tests.
+  const double friction = s_tau_sigma / s_sigma2;
+  const double angle_deg = std::atan(friction) * degrees_per_radian;
+  const double table_deg = material_.internal_friction_angle * degrees_per_radian;
+  output::write_file_atomically(context.output_dir / "shear.csv", csv.str());
+  nlohmann::json summary = {{"material", material_.name},
+                            {"friction_coefficient", friction},
+                            {"internal_friction_angle_deg", angle_deg},
+                            {"material_file_internal_friction_angle_deg", table_deg},
+                            {"tests", tests},
+                            {"particles", particles},
+                            {"threads", threads}};
+  output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
+  output::run_plot_script("plot_shear.py", {(context.output_dir / "summary.json").string(),
+                                            (context.output_dir / "shear.png").string()});
+
+  std::printf("Periodic shear cell: %s, %zu particles\n  normal stress [Pa]  tan phi  phi [deg]  "
+              "inertial number\n",
+              material_.name.c_str(), particles);
+  for (const auto& t : tests)
+    std::printf("  %18.0f  %7.3f  %9.1f  %15.2e\n", t["normal_stress_Pa"].get<double>(),
+                t["friction_coefficient"].get<double>(), t["friction_angle_deg"].get<double>(),
+                t["inertial_number"].get<double>());
+  std::printf("  internal friction angle (fit through the origin): %.1f deg; the material file "
+              "gives the wedge theory %.1f deg\n",
+              angle_deg, table_deg);
+  return summary;
+}
+
+} // namespace beltsim::app
