@@ -15,8 +15,8 @@ namespace {
 
 constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
 
-// Material ids of the shear cell.
-constexpr calibration::PeriodicShearMaterials scene_ids{0, 1, 2};
+// Material ids of the shear cell, as periodic_shear_materials() numbers them.
+constexpr calibration::PeriodicShearMaterials scene_ids{};
 
 } // namespace
 
@@ -43,20 +43,8 @@ void ShearCommand::parse_parameters(dealii::ParameterHandler& prm)
 nlohmann::json ShearCommand::run(const RunContext& context)
 {
   const int threads = dem_.apply_threads();
-  // The plates are as rough as the material itself; the side walls are smooth, so that they
-  // carry no shear.
-  dem::MaterialTable materials;
-  const dem::Material solid = material_.particle_material();
-  const dem::PairProperties pair = material_.particle_pair();
-  dem::PairProperties smooth = pair;
-  smooth.friction = 0.0;
-  smooth.rolling_friction = 0.0;
-  smooth.cohesion_energy_density = 0.0;
-  materials.add(solid, pair);
-  materials.add({"plate", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
-  materials.add({"side wall", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
-  for (int m = 0; m < 3; ++m)
-    materials.set_pair(scene_ids.side_wall, m, smooth);
+  const dem::MaterialTable materials = calibration::periodic_shear_materials(
+      material_.particle_material(), material_.particle_pair());
 
   nlohmann::json tests = nlohmann::json::array();
   std::ostringstream csv;

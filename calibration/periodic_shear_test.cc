@@ -49,6 +49,23 @@ Vec3 plate_force(const dem::DemSystem& dem, int plate)
 
 } // namespace
 
+dem::MaterialTable periodic_shear_materials(const dem::Material& solid,
+                                            const dem::PairProperties& pair)
+{
+  dem::PairProperties smooth = pair;
+  smooth.friction = 0.0;
+  smooth.rolling_friction = 0.0;
+  smooth.cohesion_energy_density = 0.0;
+  dem::MaterialTable materials;
+  const PeriodicShearMaterials ids;
+  materials.add(solid, pair);
+  materials.add({"plate", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
+  materials.add({"side wall", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
+  for (int m : {ids.particle, ids.plate, ids.side_wall})
+    materials.set_pair(ids.side_wall, m, smooth);
+  return materials;
+}
+
 PeriodicShearResult
 run_periodic_shear(const PeriodicShearSettings& test, const dem::DemSettings& settings,
                    const dem::MaterialTable& materials, const PeriodicShearMaterials& ids,

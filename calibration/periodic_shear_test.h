@@ -35,6 +35,11 @@ struct PeriodicShearMaterials
   int side_wall = 2;
 };
 
+/// The cell's materials: the particles' solid, plates as rough as the particles (`pair`) and
+/// smooth side walls (no friction, rolling resistance or cohesion), so that they carry no shear.
+dem::MaterialTable periodic_shear_materials(const dem::Material& solid,
+                                            const dem::PairProperties& pair);
+
 struct ShearTracePoint
 {
   double displacement;  ///< of the top plate [m]

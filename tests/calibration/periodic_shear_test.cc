@@ -15,16 +15,8 @@ PeriodicShearResult shear(double friction, double rolling_friction = 0.0)
   pair.restitution = 0.5;
   pair.friction = friction;
   pair.rolling_friction = rolling_friction;
-  dem::PairProperties smooth = pair;
-  smooth.friction = 0.0;
-  smooth.rolling_friction = 0.0;
-  dem::MaterialTable materials;
-  const dem::Material solid{"particles", 5e7, 0.3, 2650.0};
-  materials.add(solid, pair);
-  materials.add({"plate", 5e7, 0.3, 2650.0}, pair);
-  materials.add({"side wall", 5e7, 0.3, 2650.0}, pair);
-  for (int m = 0; m < 3; ++m)
-    materials.set_pair(2, m, smooth);
+  const dem::MaterialTable materials =
+      periodic_shear_materials({"particles", 5e7, 0.3, 2650.0}, pair);
   dem::DemSettings s;
   s.time_step = 3e-5; // 15 % of the Rayleigh time
   s.skin = 1e-3;
