@@ -52,14 +52,11 @@ calibration::LiftedCylinderResult CalibrateCommand::measure(double value) const
   MaterialParameters trial = material_;
   (calibration_.parameter == "rolling friction" ? trial.rolling_friction
                                                 : trial.particle_friction) = value;
-  // The floor is as rough as the material itself; the tube is an end wall.
-  dem::MaterialTable materials;
-  materials.add(trial.particle_material(), trial.particle_pair());
-  materials.add({"floor", trial.youngs_modulus, trial.poisson_ratio, trial.solids_density},
-                trial.particle_pair());
-  materials.add({"tube", trial.youngs_modulus, trial.poisson_ratio, trial.solids_density},
-                trial.particle_pair());
-  materials.set_pair(scene_ids.particle, scene_ids.cylinder, trial.end_wall_pair());
+  // The floor is as rough as the material itself; the tube is an end wall.  In the order of
+  // calibration::LiftedCylinderMaterials.
+  const dem::MaterialTable materials =
+      dem::particles_and_walls(trial.particle_material(), trial.particle_pair(),
+                               {{"floor", trial.particle_pair()}, {"tube", trial.end_wall_pair()}});
   calibration::LiftedCylinderSettings test = calibration_.test;
   test.seed = dem_.seed;
   return calibration::run_lifted_cylinder(test, dem_.settings, materials, scene_ids,

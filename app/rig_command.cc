@@ -2,12 +2,12 @@
 
 #include "app/input_error.h"
 #include "dem/sensors/contact_monitor.h"
+#include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
 #include "output/dem_snapshots.h"
 #include "output/hdf5_file.h"
 #include "output/plot_script.h"
 #include "output/sensor_series.h"
-#include "rig/interrupt.h"
 #include "theory/krause_hettler_wedge.h"
 
 #include <cstdio>
@@ -82,7 +82,7 @@ nlohmann::json RigCommand::run(const RunContext& context)
   const dem::MaterialTable materials =
       rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
                               material_.belt_pair(), material_.end_wall_pair());
-  rig::InterruptGuard interrupt;
+  dem::InterruptGuard interrupt;
   rig::RigSimulation sim(rig_.settings, dem_.settings, materials, *sizes, rig_.make_motion(),
                          &std::cerr);
   if (snapshots_.snapshot_interval > 0.0)

@@ -2,6 +2,7 @@
 
 #include "dem/particles/lattice_insertion.h"
 #include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
 
 #include <chrono>
 #include <cmath>
@@ -74,30 +75,35 @@ run_lifted_cylinder(const LiftedCylinderSettings& test, const dem::DemSettings& 
   const auto steps_for = [&](double seconds) {
     return static_cast<long>(std::ceil(seconds / s.time_step));
   };
-  dem.run(steps_for(test.settle_time), progress);
-
-  // Lift: the tube's vertices are moved every step (it has no kinematics, so
-  // the DEM keeps the positions and velocities set here).
-  std::vector<Vec3> reference(dem.walls().mesh(tube).n_vertices());
-  for (std::size_t v = 0; v < reference.size(); ++v)
-    reference[v] = dem.walls().mesh(tube).reference_vertex(v);
-  const std::vector<Vec3> lift_velocity(reference.size(), Vec3(0, 0, test.lift_speed));
   const long lift_steps = steps_for((test.fill_height + 2 * d_max) / test.lift_speed);
-  std::vector<Vec3> moved(reference.size());
-  for (long k = 1; k <= lift_steps; ++k) {
-    const double lift = test.lift_speed * k * s.time_step;
-    for (std::size_t v = 0; v < reference.size(); ++v)
-      moved[v] = reference[v] + Vec3(0, 0, lift);
-    dem.walls().mesh(tube).set_vertex_state(moved, lift_velocity);
-    dem.step();
-  }
+  dem::RunControl run(dem, progress, "calibrate",
+                      steps_for(test.settle_time + test.max_rest_time) + lift_steps);
+  const auto advance = [&](long steps) {
+    if (!run.advance(steps))
+      throw dem::Interrupted();
+  };
+  run.set_stage("settle");
+  advance(steps_for(test.settle_time));
+
+  // Lift: the tube rises at the lift speed until its bottom clears the fill, then rests there.
+  dem::WallMotionSettings lift;
+  lift.kind = dem::WallMotionKind::translation;
+  lift.velocity = Vec3(0, 0, test.lift_speed);
+  lift.start_time = dem.time();
+  lift.stop_time = dem.time() + lift_steps * s.time_step;
+  dem.walls().set_motion(tube, std::make_unique<dem::RigidMeshMotion>(lift));
+  run.set_stage("lift");
+  advance(lift_steps);
 
   // Rest: run in slices until the heap stops moving.
+  run.set_stage("rest");
+  run.set_status(
+      [&] { return "rms velocity " + std::to_string(rms_velocity(dem.particles())) + " m/s"; });
   const long slice = steps_for(0.05);
   for (long k = 0;
        k < steps_for(test.max_rest_time) && rms_velocity(dem.particles()) > test.rest_velocity;
        k += slice)
-    dem.run(slice, progress);
+    advance(slice);
 
   const auto& p = dem.particles();
   std::vector<Vec3> x(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_owned()));

@@ -2,10 +2,12 @@
 
 #include "dem/particles/lattice_insertion.h"
 #include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace beltsim::calibration {
@@ -36,16 +38,119 @@ dem::TriangleMesh make_ridged_plate(double x0, double x1, double width, double z
   return dem::TriangleMesh(std::move(vertices), std::move(triangles), material);
 }
 
-// Force of the particles on the top plate [N] in this step.
-Vec3 plate_force(const dem::DemSystem& dem, int plate)
+// The top plate's servo.  It moves the plate in proportion to the stress error: fast while the
+// loose lattice (about half the final solid fraction, and without gravity) consolidates; during
+// the shear at the shear speed per unit error, plus an integral part (time constant 0.05 s)
+// that supplies the steady speed of dilation or contraction, which a proportional servo alone
+// would follow only with a lasting stress error.  Once shearing, the plate also slides along x
+// at the shear speed.
+class ServoPlate final : public dem::MeshMotion
 {
-  Vec3 f = Vec3::Zero();
-  dem.wall_contacts().for_each([&](const dem::WallContactRecord& r) {
-    if (r.wall == plate)
-      f -= r.force;
-  });
-  return f;
-}
+public:
+  ServoPlate(const PeriodicShearSettings& test, double area, double z0, double shear_start)
+      : test_(test), target_(test.normal_stress * area),
+        fill_servo_speed_(test.height / test.consolidation_time), z0_(z0), z_(z0),
+        shear_start_(shear_start)
+  {
+  }
+
+  void place(const dem::MeshMotionContext& c, dem::TriangleMesh& mesh) override
+  {
+    if (c.time > placed_time_) { // a new time level: one servo update from the last step's load
+      constexpr double integral_time = 0.05; // [s]
+      const double force = dem::wall_force(c.last_contacts, c.wall).z();
+      const double error = std::clamp((target_ - force) / target_, -1.0, 1.0);
+      const bool shearing = c.time > shear_start_;
+      double vz = -fill_servo_speed_ * error;
+      if (shearing) {
+        integral_speed_ -= test_.shear_speed * error * c.dt / integral_time;
+        vz = -test_.shear_speed * error + integral_speed_;
+      }
+      velocity_ = Vec3(shearing ? test_.shear_speed : 0.0, 0.0, vz);
+      x_ += velocity_.x() * c.dt;
+      z_ += velocity_.z() * c.dt;
+      placed_time_ = c.time;
+    }
+    moved_.resize(mesh.n_vertices());
+    for (std::size_t i = 0; i < moved_.size(); ++i)
+      moved_[i] = mesh.reference_vertex(i) + Vec3(x_, 0.0, z_ - z0_);
+    velocities_.assign(moved_.size(), velocity_);
+    mesh.set_vertex_state(moved_, velocities_);
+  }
+  void write_state(dem::OutputArchive& out) const override
+  {
+    for (double v : {x_, z_, integral_speed_, placed_time_})
+      out.put(v);
+    out.put(velocity_);
+  }
+  void read_state(dem::InputArchive& in) override
+  {
+    for (double* v : {&x_, &z_, &integral_speed_, &placed_time_})
+      *v = in.get<double>();
+    velocity_ = in.get<Vec3>();
+  }
+
+  double displacement() const { return x_; }
+  double height() const { return z_; }
+
+private:
+  PeriodicShearSettings test_;
+  double target_, fill_servo_speed_, z0_;
+  double x_ = 0.0, z_, integral_speed_ = 0.0, placed_time_ = 0.0;
+  double shear_start_;
+  Vec3 velocity_ = Vec3::Zero();
+  std::vector<Vec3> moved_, velocities_;
+};
+
+// The top plate's stresses during the shear, each sample the mean over `every` steps.
+class PlateTrace final : public dem::Sensor
+{
+public:
+  PlateTrace(int wall, const ServoPlate& plate, double shear_start, long every, double area,
+             double ridge)
+      : wall_(wall), plate_(plate), shear_start_(shear_start), every_(every), area_(area),
+        ridge_(ridge)
+  {
+  }
+  std::string name() const override { return "shear plate"; }
+  void record(const dem::SensorContext& c) override
+  {
+    if (c.time <= shear_start_)
+      return;
+    sum_ += dem::wall_force(c.wall_contacts, wall_);
+    if (++steps_ % every_ != 0)
+      return;
+    sum_ /= static_cast<double>(every_);
+    // The layer holds the plate back: its force on the plate points against the motion.
+    trace_.push_back(
+        {plate_.displacement(), -sum_.x() / area_, sum_.z() / area_, plate_.height() - 2 * ridge_});
+    sum_.setZero();
+  }
+  std::vector<const dem::TimeSeries*> series() const override { return {}; }
+  void write_state(dem::OutputArchive& out) const override
+  {
+    out.put(sum_);
+    out.put<std::int64_t>(steps_);
+    out.put_vector(trace_);
+  }
+  void read_state(dem::InputArchive& in) override
+  {
+    sum_ = in.get<Vec3>();
+    steps_ = in.get<std::int64_t>();
+    trace_ = in.get_vector<ShearTracePoint>();
+  }
+  const std::vector<ShearTracePoint>& trace() const { return trace_; }
+
+private:
+  int wall_;
+  const ServoPlate& plate_;
+  double shear_start_;
+  long every_;
+  double area_, ridge_;
+  Vec3 sum_ = Vec3::Zero();
+  long steps_ = 0;
+  std::vector<ShearTracePoint> trace_;
+};
 
 } // namespace
 
@@ -56,14 +161,8 @@ dem::MaterialTable periodic_shear_materials(const dem::Material& solid,
   smooth.friction = 0.0;
   smooth.rolling_friction = 0.0;
   smooth.cohesion_energy_density = 0.0;
-  dem::MaterialTable materials;
-  const PeriodicShearMaterials ids;
-  materials.add(solid, pair);
-  materials.add({"plate", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
-  materials.add({"side wall", solid.youngs_modulus, solid.poisson_ratio, solid.density}, pair);
-  for (int m : {ids.particle, ids.plate, ids.side_wall})
-    materials.set_pair(ids.side_wall, m, smooth);
-  return materials;
+  // In PeriodicShearMaterials' order.
+  return dem::particles_and_walls(solid, pair, {{"plate", pair}, {"side wall", smooth}});
 }
 
 PeriodicShearResult
@@ -110,61 +209,33 @@ run_periodic_shear(const PeriodicShearSettings& test, const dem::DemSettings& se
   const double d_mean = diameter_sum / n;
   const double density = materials.material(ids.particle).density;
 
-  dem::TriangleMesh& plate = dem.walls().mesh(top);
-  std::vector<Vec3> reference(plate.n_vertices()), moved(reference.size()),
-      velocity(reference.size());
-  for (std::size_t v = 0; v < reference.size(); ++v)
-    reference[v] = plate.reference_vertex(v);
-  const double area = test.length * test.width, target = test.normal_stress * area;
-  const double dt = s.time_step;
+  const double area = test.length * test.width, dt = s.time_step;
   const long consolidation_steps = static_cast<long>(std::ceil(test.consolidation_time / dt));
   const long shear_steps =
       static_cast<long>(std::ceil(test.shear_distance / test.shear_speed / dt));
-  // The servo moves the plate in proportion to the stress error: fast while the loose lattice
-  // (about half the final solid fraction, and without gravity) consolidates; during the shear at
-  // the shear speed per unit error, plus an integral part (time constant 0.05 s) that supplies
-  // the steady speed of dilation or contraction, which a proportional servo alone would follow
-  // only with a lasting stress error.
-  const double fill_servo_speed = test.height / test.consolidation_time;
-  constexpr double integral_time = 0.05; // [s]
-  double z = top_start, x = 0.0, integral_speed = 0.0;
-  Vec3 force = Vec3::Zero();
+  // The plate placed for step k + 1 shears from k = consolidation_steps on.
+  const double shear_start = (consolidation_steps + 0.5) * dt;
+  auto servo = std::make_unique<ServoPlate>(test, area, top_start, shear_start);
+  const ServoPlate& plate = *servo;
+  dem.walls().set_motion(top, std::move(servo));
+  const auto& trace = dem.add_sensor(std::make_unique<PlateTrace>(
+      top, plate, shear_start, std::max<long>(1, shear_steps / 400), area, ridge));
+
+  dem::RunControl run(dem, progress, "shear", consolidation_steps + shear_steps);
+  run.set_stage(std::to_string(static_cast<int>(test.normal_stress)) + " Pa");
+  run.set_status([&] {
+    const auto& t = trace.trace();
+    char line[96];
+    std::snprintf(line, sizeof line, "displacement %.4f m, tan phi %.3f", plate.displacement(),
+                  t.empty() ? 0.0 : t.back().shear_stress / t.back().normal_stress);
+    return std::string(line);
+  });
+  if (!run.advance(consolidation_steps + shear_steps))
+    throw dem::Interrupted();
+
   PeriodicShearResult result{};
   result.particles = n;
-  const long sample_every = std::max<long>(1, shear_steps / 400);
-  Vec3 sample_force = Vec3::Zero();
-  for (long k = 0; k < consolidation_steps + shear_steps; ++k) {
-    const bool shearing = k >= consolidation_steps;
-    const double error = std::clamp((target - force.z()) / target, -1.0, 1.0);
-    double vz = -fill_servo_speed * error;
-    if (shearing) {
-      integral_speed -= test.shear_speed * error * dt / integral_time;
-      vz = -test.shear_speed * error + integral_speed;
-    }
-    const Vec3 v(shearing ? test.shear_speed : 0.0, 0.0, vz);
-    x += v.x() * dt;
-    z += v.z() * dt;
-    for (std::size_t i = 0; i < reference.size(); ++i) {
-      moved[i] = reference[i] + Vec3(x, 0.0, z - top_start);
-      velocity[i] = v;
-    }
-    plate.set_vertex_state(moved, velocity);
-    dem.step();
-    force = plate_force(dem, top);
-    if (!shearing)
-      continue;
-    sample_force += force;
-    if ((k - consolidation_steps + 1) % sample_every == 0) {
-      sample_force /= static_cast<double>(sample_every);
-      // The layer holds the plate back: its force on the plate points against the motion.
-      result.trace.push_back({x, -sample_force.x() / area, sample_force.z() / area, z - 2 * ridge});
-      sample_force.setZero();
-    }
-    if (progress && (k - consolidation_steps) % (shear_steps / 10 + 1) == 0)
-      *progress << "shear: " << test.normal_stress << " Pa, displacement " << x << " m, tan phi "
-                << -force.x() / std::max(force.z(), 1e-300) << std::endl;
-  }
-
+  result.trace = trace.trace();
   double tau = 0.0, sigma = 0.0, ratio2 = 0.0;
   std::size_t m = 0;
   for (const auto& p : result.trace)

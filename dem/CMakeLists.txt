@@ -16,16 +16,20 @@ beltsim_plain_library(beltsim_dem SOURCES
   sensors/contact_monitor.cc
   sensors/load_profile.cc
   sensors/pressure_pad.cc
+  sensors/sensor.cc
   system/coefficient_table.cc
   system/dem_system.cc
   system/force_buffers.cc
   system/particle_contacts.cc
+  system/interrupt.cc
   system/restart.cc
+  system/run_control.cc
   system/time_step_check.cc
   system/velocity_verlet.cc
   system/wall_contacts.cc
   walls/mesh_candidates.cc
   walls/mesh_contact.cc
+  walls/mesh_motion.cc
   walls/stl_reader.cc
   walls/triangle_mesh.cc
   walls/wall_kinematics.cc

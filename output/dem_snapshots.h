@@ -24,11 +24,16 @@ class DemSnapshots final : public dem::Sensor
 public:
   // Takes a snapshot every `interval` [s] of simulated time, from the first step on.
   DemSnapshots(std::filesystem::path folder, double interval);
+  std::string name() const override { return "snapshots"; }
   void record(const dem::SensorContext& c) override;
   std::vector<const dem::TimeSeries*> series() const override { return {}; }
   // Takes a snapshot now, whatever the interval.
   void write(const dem::SensorContext& c);
   std::size_t count() const { return particles_.size(); }
+  // Only the time of the next snapshot: a continued run writes its collections afresh into its
+  // own folder, where the earlier run's .vtu files are not.
+  void write_state(dem::OutputArchive& out) const override { out.put(next_); }
+  void read_state(dem::InputArchive& in) override { next_ = in.get<double>(); }
 
 private:
   std::filesystem::path folder_;

@@ -1,9 +1,7 @@
 # rig: the paper's oscillating test rig, an application built on the DEM engine.
 beltsim_plain_library(beltsim_rig SOURCES
-  interrupt.cc
   phase_average.cc
   profile_summary.cc
-  progress.cc
   rig_fill.cc
   rig_geometry.cc
   rig_results.cc

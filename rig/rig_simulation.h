@@ -5,8 +5,8 @@
 #include "dem/sensors/load_profile.h"
 #include "dem/sensors/pressure_pad.h"
 #include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
 #include "rig/phase_average.h"
-#include "rig/progress.h"
 #include "rig/rig_fill.h"
 #include "rig/rig_geometry.h"
 #include "rig/side_motion.h"
@@ -81,11 +81,10 @@ public:
   bool fill();
   bool oscillate();
 
-  // Restart files: the rig's own state (oscillation start, fill report, what the sensors have
-  // measured so far) followed by the DEM state (dem::write_restart).  Written during or after
-  // the oscillation; read_restart() then takes the place of fill(), and oscillate() runs the
-  // cycles that remain of measurement.cycles, bit-identically to an uninterrupted run (pad
-  // samples too, when the restart falls on a sample boundary, as checkpoints do).
+  // Restart files: the rig's own state (oscillation start, fill report) followed by the DEM
+  // state with its sensors (dem::write_restart).  Written during or after the oscillation;
+  // read_restart() then takes the place of fill(), and oscillate() runs the cycles that remain
+  // of measurement.cycles, bit-identically to an uninterrupted run.
   void write_restart(std::ostream& out);
   void read_restart(std::istream& in);
   // During oscillate(), calls `write` after every `cycles` cycles (0: never).
@@ -94,7 +93,7 @@ public:
   double cycles_run() const;
 
   // What was measured, including the part before a restart.
-  dem::TimeSeries pad_series(std::size_t k) const;
+  const dem::TimeSeries& pad_series(std::size_t k) const { return pads_.at(k).sensor->pressure(); }
   // Load profile [Pa] of a side; window 0 is the closed state, window 1 the open one.
   std::vector<double> profile_pressure(Side s, std::size_t window) const;
 
@@ -107,11 +106,11 @@ public:
   dem::DemSystem& dem() { return dem_; }
   double oscillation_start() const { return t_start_; }
   double fill_seconds() const { return fill_seconds_; }
+  // Of the oscillation in this run (not before a restart) [s].
   double oscillation_seconds() const { return oscillation_seconds_; }
   const RigSettings& settings() const { return s_; }
 
 private:
-  bool advance(long steps);
   void add_sensors();
   void start_motion();
 
@@ -119,9 +118,8 @@ private:
   dem::DemSystem dem_;
   const dem::SizeDistribution& sizes_;
   std::unique_ptr<SideAngle> motion_;
-  std::unique_ptr<SideKinematics> left_, right_;
   int trough_wall_ = -1;
-  Progress progress_;
+  dem::RunControl run_;
   FillReport fill_;
   std::vector<RigPad> pads_;
   std::array<const dem::LoadProfile*, 2> profiles_{};
@@ -131,15 +129,6 @@ private:
   double fill_seconds_ = 0.0, oscillation_seconds_ = 0.0;
   int checkpoint_cycles_ = 0;
   std::function<void()> checkpoint_;
-  // Measured before the restart this run continues: pad series, and per side and window the
-  // profile's force-time integral per bin [N s] with its accumulated time [s].
-  std::vector<dem::TimeSeries> prior_pads_;
-  struct Accumulated
-  {
-    std::vector<double> force_time;
-    double time = 0.0;
-  };
-  std::array<std::array<Accumulated, 2>, 2> prior_profiles_{};
 };
 
 } // namespace beltsim::rig

@@ -113,20 +113,26 @@ dem::RigidMotion SideKinematics::at(double t) const
   return m;
 }
 
-void place_trough(dem::TriangleMesh& mesh, const RigGeometry& g, const SideKinematics& left,
-                  const SideKinematics& right, double t)
+TroughSideMotion::TroughSideMotion(const RigGeometry& g, const SideAngle& angle, double t_start)
+    : g_(g), left_(g, Side::left, angle, t_start), right_(g, Side::right, angle, t_start)
 {
-  const dem::RigidMotion motion[2] = {left.at(t), right.at(t)};
-  std::vector<dem::Vec3> x(mesh.n_vertices()), v(mesh.n_vertices(), dem::Vec3::Zero());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = mesh.reference_vertex(i);
-    if (const auto side = moving_side(g, x[i])) {
+}
+
+void TroughSideMotion::place(const dem::MeshMotionContext& c, dem::TriangleMesh& mesh)
+{
+  const dem::RigidMotion motion[2] = {left_.at(c.time), right_.at(c.time)};
+  x_.resize(mesh.n_vertices());
+  v_.resize(mesh.n_vertices());
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    x_[i] = mesh.reference_vertex(i);
+    v_[i] = dem::Vec3::Zero();
+    if (const auto side = moving_side(g_, x_[i])) {
       const dem::RigidMotion& m = motion[static_cast<int>(*side)];
-      x[i] = m.position(x[i]);
-      v[i] = m.velocity_at(x[i]);
+      x_[i] = m.position(x_[i]);
+      v_[i] = m.velocity_at(x_[i]);
     }
   }
-  mesh.set_vertex_state(x, v);
+  mesh.set_vertex_state(x_, v_);
 }
 
 } // namespace beltsim::rig

@@ -6,8 +6,7 @@
 // the LIGGGHTS reference (shared/bench/liggghts/analyse.py).  Measured motion can instead come
 // from a table of angle against time.
 
-#include "dem/walls/triangle_mesh.h"
-#include "dem/walls/wall_kinematics.h"
+#include "dem/walls/mesh_motion.h"
 #include "rig/rig_geometry.h"
 
 #include <memory>
@@ -81,10 +80,18 @@ private:
   double t_start_;
 };
 
-// Places the trough mesh (trough_mesh()) at time t through its vertex state: each side's
-// vertices by that side's kinematics, the hinge vertices fixed.  (Meshes built with
-// set_kinematics() only accept the DEM's own motion kinds, and one mesh has one motion.)
-void place_trough(dem::TriangleMesh& mesh, const RigGeometry& g, const SideKinematics& left,
-                  const SideKinematics& right, double t);
+// The motion of the trough mesh (trough_mesh()): each side's vertices turn with that side's
+// kinematics, the hinge vertices and the base stay.
+class TroughSideMotion final : public dem::MeshMotion
+{
+public:
+  TroughSideMotion(const RigGeometry& g, const SideAngle& angle, double t_start);
+  void place(const dem::MeshMotionContext& c, dem::TriangleMesh& mesh) override;
+
+private:
+  RigGeometry g_;
+  SideKinematics left_, right_;
+  std::vector<dem::Vec3> x_, v_; // reused every step
+};
 
 } // namespace beltsim::rig

@@ -1,6 +1,7 @@
 #include "dem/bench/box_benchmark.h"
 
 #include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
 
 #include <chrono>
 #include <omp.h>
@@ -35,9 +36,14 @@ BoxBenchmarkResult run_box_benchmark(const BoxBenchmarkSettings& s, std::ostream
       for (int i = 1; i * a <= 0.097; ++i)
         dem.add_particle(Vec3(i * a, j * a, k * a), 0.0025, 0);
 
-  dem.run(s.settle_steps, progress);
+  RunControl run(dem, progress, "bench", s.settle_steps + s.timed_steps);
+  run.set_stage("settle");
+  if (!run.advance(s.settle_steps))
+    throw Interrupted();
+  run.set_stage("timed");
   const auto start = std::chrono::steady_clock::now();
-  dem.run(s.timed_steps, progress);
+  if (!run.advance(s.timed_steps))
+    throw Interrupted();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::size_t n = dem.particles().n_owned();

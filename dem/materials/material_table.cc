@@ -28,4 +28,17 @@ void MaterialTable::set_pair(int a, int b, const PairProperties& p)
   pairs_[index(b, a)] = p;
 }
 
+MaterialTable particles_and_walls(const Material& particles, const PairProperties& particle_pair,
+                                  const std::vector<WallMaterial>& walls)
+{
+  MaterialTable table;
+  table.add(particles, particle_pair);
+  for (const WallMaterial& w : walls) {
+    Material solid = particles;
+    solid.name = w.name;
+    table.set_pair(0, table.add(solid, particle_pair), w.with_particles);
+  }
+  return table;
+}
+
 } // namespace beltsim::dem

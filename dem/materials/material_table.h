@@ -47,4 +47,18 @@ private:
   int capacity_ = 0;
 };
 
+// A wall's solid as a scene sees it: its name and how the particles meet it.
+struct WallMaterial
+{
+  std::string name;
+  PairProperties with_particles;
+};
+
+// The table of a scene with one kind of particle and some walls: the particles are material 0,
+// wall k is material k + 1.  A wall's solid takes the particles' elastic constants (the contact
+// stiffness is then the particles' own against a wall, as in the paper's DEM); walls never touch
+// each other, so only their pairs with the particles matter.
+MaterialTable particles_and_walls(const Material& particles, const PairProperties& particle_pair,
+                                  const std::vector<WallMaterial>& walls);
+
 } // namespace beltsim::dem

@@ -33,4 +33,18 @@ void ContactMonitor::record(const SensorContext& c)
   push(coordination_, n > 0 ? 2.0 * static_cast<double>(c.pair_contacts) / n : 0.0);
 }
 
+void ContactMonitor::write_state(OutputArchive& out) const
+{
+  out.put(next_);
+  for (const TimeSeries* s : series())
+    write_series(out, *s);
+}
+
+void ContactMonitor::read_state(InputArchive& in)
+{
+  next_ = in.get<double>();
+  for (TimeSeries* s : {&kinetic_, &rotational_, &pair_contacts_, &wall_contacts_, &coordination_})
+    read_series(in, *s);
+}
+
 } // namespace beltsim::dem

@@ -10,6 +10,7 @@ class ContactMonitor final : public Sensor
 {
 public:
   explicit ContactMonitor(double interval);
+  std::string name() const override { return "contact monitor"; }
   void record(const SensorContext& c) override;
   std::vector<const TimeSeries*> series() const override
   {
@@ -18,6 +19,8 @@ public:
   const TimeSeries& kinetic_energy() const { return kinetic_; }
   const TimeSeries& rotational_energy() const { return rotational_; }
   const TimeSeries& coordination_number() const { return coordination_; }
+  void write_state(OutputArchive& out) const override;
+  void read_state(InputArchive& in) override;
 
 private:
   double interval_;

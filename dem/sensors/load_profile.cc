@@ -1,6 +1,7 @@
 #include "dem/sensors/load_profile.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace beltsim::dem {
 
@@ -44,6 +45,26 @@ void LoadProfile::record(const SensorContext& c)
     for (int b = 0; b < s_.n_bins; ++b)
       force_time_[w][b] += bins[b] * c.dt;
     time_[w] += c.dt;
+  }
+}
+
+void LoadProfile::write_state(OutputArchive& out) const
+{
+  out.put<std::uint64_t>(force_time_.size());
+  for (std::size_t w = 0; w < force_time_.size(); ++w) {
+    out.put_vector(force_time_[w]);
+    out.put(time_[w]);
+  }
+}
+
+void LoadProfile::read_state(InputArchive& in)
+{
+  if (in.get<std::uint64_t>() != force_time_.size())
+    throw std::runtime_error("restart file: load profile '" + s_.name +
+                             "' has another number of windows than the scene");
+  for (std::size_t w = 0; w < force_time_.size(); ++w) {
+    in.get_vector(force_time_[w], force_time_[w].size(), "load profile bins");
+    time_[w] = in.get<double>();
   }
 }
 

@@ -35,8 +35,11 @@ class LoadProfile final : public Sensor
 {
 public:
   explicit LoadProfile(const LoadProfileSettings& s);
+  std::string name() const override { return s_.name; }
   void record(const SensorContext& c) override;
   std::vector<const TimeSeries*> series() const override { return {}; }
+  void write_state(OutputArchive& out) const override;
+  void read_state(InputArchive& in) override;
   // Mean pressure [Pa] per bin over the steps of window w.
   std::vector<double> pressure(std::size_t w) const;
   // Bin centres, distance from the origin [m].

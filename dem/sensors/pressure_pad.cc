@@ -37,4 +37,18 @@ void PressurePad::record(const SensorContext& c)
   }
 }
 
+void PressurePad::write_state(OutputArchive& out) const
+{
+  write_series(out, pressure_);
+  out.put(force_time_);
+  out.put(elapsed_);
+}
+
+void PressurePad::read_state(InputArchive& in)
+{
+  read_series(in, pressure_);
+  force_time_ = in.get<double>();
+  elapsed_ = in.get<double>();
+}
+
 } // namespace beltsim::dem

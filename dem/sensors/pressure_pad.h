@@ -23,8 +23,11 @@ class PressurePad final : public Sensor
 {
 public:
   explicit PressurePad(const PressurePadSettings& s);
+  std::string name() const override { return s_.name; }
   void record(const SensorContext& c) override;
   std::vector<const TimeSeries*> series() const override { return {&pressure_}; }
+  void write_state(OutputArchive& out) const override;
+  void read_state(InputArchive& in) override;
   const TimeSeries& pressure() const { return pressure_; }
   bool contains(const Vec3& reference_point) const;
 

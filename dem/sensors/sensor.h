@@ -1,7 +1,8 @@
 #pragma once
 
+#include "dem/core/binary_archive.h"
 #include "dem/particles/particle_store.h"
-#include "dem/system/wall_contacts.h"
+#include "dem/walls/wall_contact_list.h"
 #include "dem/walls/wall_set.h"
 
 #include <string>
@@ -31,12 +32,22 @@ struct TimeSeries
   std::vector<double> value;
 };
 
+// Something that measures a DEM run at the end of every step.  A sensor owns what it has
+// measured, restart files included: dem::write_restart stores each sensor's state under its
+// name, so a continued run measures on as if it had never stopped.
 class Sensor
 {
 public:
   virtual ~Sensor() = default;
+  // Unique within a scene: it finds the sensor's state in a restart file.
+  virtual std::string name() const = 0;
   virtual void record(const SensorContext& c) = 0;
   virtual std::vector<const TimeSeries*> series() const = 0;
+  virtual void write_state(OutputArchive& out) const = 0;
+  virtual void read_state(InputArchive& in) = 0;
 };
+
+void write_series(OutputArchive& out, const TimeSeries& s);
+void read_series(InputArchive& in, TimeSeries& s);
 
 } // namespace beltsim::dem

@@ -3,7 +3,6 @@
 #include "dem/core/parallel.h"
 #include "dem/system/velocity_verlet.h"
 
-#include <chrono>
 #include <cmath>
 #include <ostream>
 #include <stdexcept>
@@ -101,32 +100,10 @@ void DemSystem::step()
     ++steps_since_sort_;
 }
 
-void DemSystem::run(long n, std::ostream* progress, double progress_seconds)
+void DemSystem::run(long n)
 {
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto last = start;
-  double particle_steps = 0.0;
-  if (progress && !prepared_)
-    *progress << "dem: " << check_time_step().message << std::endl;
-  for (long k = 0; k < n; ++k) {
+  for (long k = 0; k < n; ++k)
     step();
-    particle_steps += static_cast<double>(p_.n_owned());
-    if (!progress)
-      continue;
-    const auto now = clock::now();
-    if (std::chrono::duration<double>(now - last).count() < progress_seconds && k + 1 < n)
-      continue;
-    last = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double eta = elapsed / static_cast<double>(k + 1) * static_cast<double>(n - k - 1);
-    *progress << "dem: t = " << time_ << " s, step " << k + 1 << "/" << n << ", "
-              << particle_steps / elapsed << " particle-steps/s, ETA " << eta << " s";
-    if (wall_contacts_dropped_ > 0)
-      *progress << "; WARNING: " << wall_contacts_dropped_ << " particle-steps touched more than "
-                << ParticleStore::max_wall_contacts << " walls, extra contacts left out";
-    *progress << std::endl;
-  }
 }
 
 void DemSystem::advance_positions()
@@ -136,7 +113,7 @@ void DemSystem::advance_positions()
 
 void DemSystem::update_walls()
 {
-  walls_.move_to(time_);
+  walls_.place_meshes(time_, s_.time_step, wall_contacts_);
 }
 
 void DemSystem::update_neighbours()

@@ -6,6 +6,7 @@
 #include "dem/system/coefficient_table.h"
 #include "dem/system/dem_settings.h"
 #include "dem/system/force_buffers.h"
+#include "dem/system/particle_contacts.h"
 #include "dem/system/time_step_check.h"
 #include "dem/system/wall_contacts.h"
 #include "dem/walls/wall_loads.h"
@@ -21,7 +22,7 @@ namespace beltsim::dem {
 //
 //   DemSystem dem(settings, materials);
 //   dem.add_particle(x, r, material);  dem.walls().add_mesh(...);  dem.add_sensor(...);
-//   dem.run(steps);
+//   dem.step();  (or a RunControl for progress, Ctrl-C and checkpoints, run_control.h)
 class DemSystem
 {
 public:
@@ -45,13 +46,17 @@ public:
     sensors_.push_back(std::move(s));
     return ref;
   }
+  const std::vector<std::unique_ptr<Sensor>>& sensors() const { return sensors_; }
 
   // Checks the time step (throws if too large); done automatically before the first step.
   TimeStepCheck check_time_step() const;
+  // Advances by one time step: positions, walls placed at the new time level, neighbours,
+  // contact forces, velocities, sensors.
   void step();
-  // Runs n steps; with a progress stream, prints simulated time, steps, particle-steps/s and ETA
-  // about every `progress_seconds` of wall-clock time.
-  void run(long n, std::ostream* progress = nullptr, double progress_seconds = 10.0);
+  // n steps, silently.
+  void run(long n);
+  // Whether the initial forces have been computed (the first step() does it).
+  bool prepared() const { return prepared_; }
 
   double time() const { return time_; }
   long step_count() const { return steps_; }

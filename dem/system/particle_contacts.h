@@ -1,22 +1,13 @@
 #pragma once
 
-#include "dem/contact/contact_model.h"
-#include "dem/contact/rolling_resistance.h"
 #include "dem/neighbour/verlet_list.h"
-#include "dem/system/coefficient_table.h"
+#include "dem/system/contact_law.h"
 #include "dem/system/force_buffers.h"
 
 #include <cstddef>
 #include <vector>
 
 namespace beltsim::dem {
-
-struct ContactLaw
-{
-  const ContactModel& model;
-  const RollingResistance* rolling; // nullptr: no rolling resistance
-  const CoefficientTable& coefficients;
-};
 
 // Scratch space of the particle-contact loop, kept between steps so that no step allocates.
 struct ParticleContactWorkspace

@@ -1,8 +1,11 @@
 #include "dem/system/restart.h"
 
+#include "dem/core/binary_archive.h"
+
 #include <cstdint>
 #include <istream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -10,155 +13,170 @@ namespace beltsim::dem {
 
 namespace {
 
-const char magic[] = "beltsim-dem-restart-2";
-
-template <class T>
-void put(std::ostream& out, const T& v)
-{
-  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-template <class T>
-void put_vector(std::ostream& out, const std::vector<T>& v)
-{
-  put<std::uint64_t>(out, v.size());
-  out.write(reinterpret_cast<const char*>(v.data()),
-            static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-
-template <class T>
-T get(std::istream& in)
-{
-  T v;
-  if (!in.read(reinterpret_cast<char*>(&v), sizeof(T)))
-    throw std::runtime_error("restart file truncated");
-  return v;
-}
-
-template <class T>
-void get_vector(std::istream& in, std::vector<T>& v, std::size_t expected)
-{
-  if (get<std::uint64_t>(in) != expected)
-    throw std::runtime_error("restart file does not match the scene");
-  v.resize(expected);
-  if (!in.read(reinterpret_cast<char*>(v.data()),
-               static_cast<std::streamsize>(expected * sizeof(T))))
-    throw std::runtime_error("restart file truncated");
-}
+const char magic[] = "beltsim-dem-restart-3";
 
 // Pair histories field by field: the struct's padding bytes are indeterminate, and identical
 // states must give identical files.
-void put_pairs(std::ostream& out, const std::vector<VerletList::Entry>& pairs)
+void put_pairs(OutputArchive& out, const std::vector<VerletList::Entry>& pairs)
 {
-  put<std::uint64_t>(out, pairs.size());
+  out.put<std::uint64_t>(pairs.size());
   for (const VerletList::Entry& e : pairs) {
-    put(out, e.a);
-    put(out, e.b);
-    put(out, e.h.tangential);
-    put(out, e.h.rolling);
-    put<std::uint8_t>(out, e.h.touching ? 1 : 0);
+    out.put(e.a);
+    out.put(e.b);
+    out.put(e.h.tangential);
+    out.put(e.h.rolling);
+    out.put<std::uint8_t>(e.h.touching ? 1 : 0);
   }
 }
 
-std::vector<VerletList::Entry> get_pairs(std::istream& in)
+std::vector<VerletList::Entry> get_pairs(InputArchive& in)
 {
-  std::vector<VerletList::Entry> pairs(get<std::uint64_t>(in));
+  std::vector<VerletList::Entry> pairs(in.get<std::uint64_t>());
   for (VerletList::Entry& e : pairs) {
-    e.a = get<std::int64_t>(in);
-    e.b = get<std::int64_t>(in);
-    e.h.tangential = get<Vec3>(in);
-    e.h.rolling = get<Vec3>(in);
-    e.h.touching = get<std::uint8_t>(in) != 0;
+    e.a = in.get<std::int64_t>();
+    e.b = in.get<std::int64_t>();
+    e.h.tangential = in.get<Vec3>();
+    e.h.rolling = in.get<Vec3>();
+    e.h.touching = in.get<std::uint8_t>() != 0;
   }
   return pairs;
 }
 
-// The owned part of a per-particle field (ghosts are rebuilt after reading).
-template <class T>
-std::vector<T> owned(const std::vector<T>& v, std::size_t n)
+void write_meshes(OutputArchive& out, WallSet& walls)
 {
-  return std::vector<T>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+  out.put<std::uint64_t>(walls.meshes().size());
+  for (std::size_t k = 0; k < walls.meshes().size(); ++k) {
+    const TriangleMesh& m = walls.meshes()[k];
+    std::vector<Vec3> x(m.n_vertices()), v(m.n_vertices());
+    for (std::size_t i = 0; i < m.n_vertices(); ++i) {
+      x[i] = m.vertex(i);
+      v[i] = m.vertex_velocity(i);
+    }
+    out.put_vector(x);
+    out.put_vector(v);
+    const MeshMotion* motion = walls.motion(walls.mesh_ids()[k]);
+    out.put<std::uint8_t>(motion ? 1 : 0);
+    if (motion)
+      out.put_block([&](OutputArchive& a) { motion->write_state(a); });
+  }
+}
+
+void read_meshes(InputArchive& in, WallSet& walls)
+{
+  if (in.get<std::uint64_t>() != walls.meshes().size())
+    throw std::runtime_error("restart file has a different number of meshes than the scene");
+  for (std::size_t k = 0; k < walls.meshes().size(); ++k) {
+    TriangleMesh& m = walls.meshes()[k];
+    std::vector<Vec3> x, v;
+    in.get_vector(x, m.n_vertices(), "mesh vertices");
+    in.get_vector(v, m.n_vertices(), "mesh vertices");
+    m.set_vertex_state(x, v);
+    MeshMotion* motion = walls.motion(walls.mesh_ids()[k]);
+    const bool stored = in.get<std::uint8_t>() != 0;
+    if (stored != (motion != nullptr))
+      throw std::runtime_error("restart file: mesh " + std::to_string(walls.mesh_ids()[k]) +
+                               (stored ? " moved in the file but has no motion in the scene"
+                                       : " has a motion in the scene but not in the file"));
+    if (!stored)
+      continue;
+    std::istringstream block(in.get_string(), std::ios::binary);
+    InputArchive a(block);
+    motion->read_state(a);
+  }
+}
+
+void write_sensors(OutputArchive& out, const DemSystem& dem)
+{
+  out.put<std::uint64_t>(dem.sensors().size());
+  for (const auto& s : dem.sensors()) {
+    out.put_string(s->name());
+    out.put_block([&](OutputArchive& a) { s->write_state(a); });
+  }
+}
+
+void read_sensors(InputArchive& in, DemSystem& dem)
+{
+  std::vector<std::pair<std::string, std::string>> stored(in.get<std::uint64_t>());
+  for (auto& [name, state] : stored) {
+    name = in.get_string();
+    state = in.get_string();
+  }
+  for (const auto& s : dem.sensors())
+    for (auto& [name, state] : stored)
+      if (name == s->name()) {
+        std::istringstream block(state, std::ios::binary);
+        InputArchive a(block);
+        s->read_state(a);
+        name.clear(); // a second sensor of that name takes the next state of it
+        break;
+      }
 }
 
 } // namespace
 
-void write_restart(DemSystem& dem, std::ostream& out)
+void write_restart(DemSystem& dem, std::ostream& stream)
 {
-  out.write(magic, sizeof magic);
-  put(out, dem.time());
-  put<std::int64_t>(out, dem.step_count());
-  put<std::int64_t>(out, dem.steps_since_sort());
-  put<std::uint64_t>(out, dem.removed_particles());
-  put<std::int64_t>(out, dem.next_id());
+  OutputArchive out(stream);
+  out.put_tag(magic);
+  out.put(dem.time());
+  out.put<std::int64_t>(dem.step_count());
+  out.put<std::int64_t>(dem.steps_since_sort());
+  out.put<std::uint64_t>(dem.removed_particles());
+  out.put<std::int64_t>(dem.next_id());
   const ParticleStore& p = dem.particles();
   const std::size_t n = p.n_owned();
-  put<std::uint64_t>(out, n);
-  put_vector(out, owned(p.id, n));
-  put_vector(out, owned(p.x, n));
-  put_vector(out, owned(p.v, n));
-  put_vector(out, owned(p.omega, n));
-  put_vector(out, owned(p.force, n));
-  put_vector(out, owned(p.torque, n));
-  put_vector(out, owned(p.radius, n));
-  put_vector(out, owned(p.mass, n));
-  put_vector(out, owned(p.inertia, n));
-  put_vector(out, owned(p.material, n));
-  put_vector(out, p.wall_contact_count);
-  put_vector(out, p.wall_contacts);
+  out.put<std::uint64_t>(n);
+  out.put_vector(p.id, n); // owned only: ghosts are rebuilt
+  out.put_vector(p.x, n);
+  out.put_vector(p.v, n);
+  out.put_vector(p.omega, n);
+  out.put_vector(p.force, n);
+  out.put_vector(p.torque, n);
+  out.put_vector(p.radius, n);
+  out.put_vector(p.mass, n);
+  out.put_vector(p.inertia, n);
+  out.put_vector(p.material, n);
+  out.put_vector(p.wall_contact_count);
+  out.put_vector(p.wall_contacts);
   put_pairs(out, dem.neighbour_list().touching_entries(p));
-  const auto& meshes = dem.walls().meshes();
-  put<std::uint64_t>(out, meshes.size());
-  for (const TriangleMesh& m : meshes) {
-    std::vector<Vec3> x(m.n_vertices()), v(m.n_vertices());
-    for (std::size_t k = 0; k < m.n_vertices(); ++k) {
-      x[k] = m.vertex(k);
-      v[k] = m.vertex_velocity(k);
-    }
-    put_vector(out, x);
-    put_vector(out, v);
-  }
-  if (!out)
+  write_meshes(out, dem.walls());
+  write_sensors(out, dem);
+  if (!out.good())
     throw std::runtime_error("writing the restart file failed");
   dem.request_rebuild();
 }
 
-void read_restart(DemSystem& dem, std::istream& in)
+void read_restart(DemSystem& dem, std::istream& stream)
 {
-  char head[sizeof magic];
-  if (!in.read(head, sizeof magic) || std::string(head) != magic)
-    throw std::runtime_error("not a beltsim DEM restart file");
-  const double time = get<double>(in);
-  const auto steps = get<std::int64_t>(in);
-  const auto since_sort = get<std::int64_t>(in);
-  const auto removed = get<std::uint64_t>(in);
-  const auto next_id = get<std::int64_t>(in);
-  const auto n = get<std::uint64_t>(in);
+  InputArchive in(stream);
+  try {
+    in.expect_tag(magic);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("not a beltsim DEM restart file (or one of an older version)");
+  }
+  const double time = in.get<double>();
+  const auto steps = in.get<std::int64_t>();
+  const auto since_sort = in.get<std::int64_t>();
+  const auto removed = in.get<std::uint64_t>();
+  const auto next_id = in.get<std::int64_t>();
+  const auto n = in.get<std::uint64_t>();
   ParticleStore& p = dem.particles();
   p.resize(n);
-  get_vector(in, p.id, n);
-  get_vector(in, p.x, n);
-  get_vector(in, p.v, n);
-  get_vector(in, p.omega, n);
-  get_vector(in, p.force, n);
-  get_vector(in, p.torque, n);
-  get_vector(in, p.radius, n);
-  get_vector(in, p.mass, n);
-  get_vector(in, p.inertia, n);
-  get_vector(in, p.material, n);
-  get_vector(in, p.wall_contact_count, n);
-  get_vector(in, p.wall_contacts, n * ParticleStore::max_wall_contacts);
-  std::vector<VerletList::Entry> pairs = get_pairs(in);
-  dem.neighbour_list().set_pending_history(std::move(pairs));
-  auto& meshes = dem.walls().meshes();
-  if (get<std::uint64_t>(in) != meshes.size())
-    throw std::runtime_error("restart file has a different number of meshes");
-  for (TriangleMesh& m : meshes) {
-    std::vector<Vec3> x, v;
-    get_vector(in, x, m.n_vertices());
-    get_vector(in, v, m.n_vertices());
-    if (!m.has_kinematics())
-      m.set_vertex_state(x, v);
-  }
+  in.get_vector(p.id, n, "particles");
+  in.get_vector(p.x, n, "particles");
+  in.get_vector(p.v, n, "particles");
+  in.get_vector(p.omega, n, "particles");
+  in.get_vector(p.force, n, "particles");
+  in.get_vector(p.torque, n, "particles");
+  in.get_vector(p.radius, n, "particles");
+  in.get_vector(p.mass, n, "particles");
+  in.get_vector(p.inertia, n, "particles");
+  in.get_vector(p.material, n, "particles");
+  in.get_vector(p.wall_contact_count, n, "particles");
+  in.get_vector(p.wall_contacts, n * ParticleStore::max_wall_contacts, "wall contacts");
+  dem.neighbour_list().set_pending_history(get_pairs(in));
+  read_meshes(in, dem.walls());
+  read_sensors(in, dem);
   dem.restore_clock(time, steps, since_sort, removed, next_id);
 }
 

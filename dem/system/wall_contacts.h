@@ -1,8 +1,8 @@
 #pragma once
 
 #include "dem/core/adaptive_partition.h"
-#include "dem/system/particle_contacts.h"
-#include "dem/system/wall_contact_list.h"
+#include "dem/system/contact_law.h"
+#include "dem/walls/wall_contact_list.h"
 #include "dem/walls/wall_set.h"
 
 #include <vector>

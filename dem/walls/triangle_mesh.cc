@@ -148,23 +148,10 @@ Vec3 TriangleMesh::reference_point(std::size_t t, const Vec3& bary) const
   return bary[0] * ref_[tr[0]] + bary[1] * ref_[tr[1]] + bary[2] * ref_[tr[2]];
 }
 
-void TriangleMesh::move_to(double t)
-{
-  if (!kinematics_)
-    return;
-  const RigidMotion m = kinematics_->at(t);
-  for (std::size_t v = 0; v < x_.size(); ++v) {
-    x_[v] = m.position(ref_[v]);
-    vel_[v] = m.velocity_at(x_[v]);
-  }
-  update_geometry();
-}
-
 void TriangleMesh::set_vertex_state(const std::vector<Vec3>& x, const std::vector<Vec3>& v)
 {
   if (x.size() != x_.size() || v.size() != x_.size())
     throw std::invalid_argument("TriangleMesh::set_vertex_state: wrong number of vertices");
-  kinematics_.reset();
   x_ = x;
   vel_ = v;
   update_geometry();

@@ -1,7 +1,6 @@
 #pragma once
 
 #include "dem/core/vec3.h"
-#include "dem/walls/wall_kinematics.h"
 
 #include <array>
 #include <memory>
@@ -25,9 +24,9 @@ struct ClosestPoint
   int index; // edge or vertex number within the triangle
 };
 
-// A triangulated wall with shared vertices and edge/vertex topology.  Its vertices move by
-// prescribed rigid kinematics or are set directly (deformable coupling); each vertex carries its
-// velocity, and the wall velocity at a contact is interpolated from them barycentrically.
+// A triangulated wall with shared vertices and edge/vertex topology.  Its vertices are placed by
+// a MeshMotion (mesh_motion.h), rigid or deformable; each vertex carries its velocity, and the
+// wall velocity at a contact is interpolated from them barycentrically.
 class TriangleMesh
 {
 public:
@@ -62,11 +61,7 @@ public:
 
   // Belt-like surface velocity (LIGGGHTS surface_vel): the mesh does not move, its surface does.
   void set_surface_velocity(const Vec3& v) { surface_velocity_ = v; }
-  void set_kinematics(const WallMotionSettings& s) { kinematics_ = make_wall_kinematics(s); }
-  bool has_kinematics() const { return kinematics_ != nullptr; }
-  // Places the mesh by its kinematics at time t (no-op without kinematics).
-  void move_to(double t);
-  // Deformable coupling: sets the current vertex positions and velocities (replaces kinematics).
+  // Sets the current vertex positions and velocities (what a MeshMotion does).
   void set_vertex_state(const std::vector<Vec3>& x, const std::vector<Vec3>& v);
   // Largest vertex displacement since mark_positions(): the neighbour-list criterion.
   double max_displacement() const;
@@ -85,7 +80,6 @@ private:
   std::vector<int> vertex_owner_;
   std::vector<std::vector<int>> vertex_nb_;
   Vec3 surface_velocity_ = Vec3::Zero();
-  std::unique_ptr<WallKinematics> kinematics_;
 };
 
 } // namespace beltsim::dem

@@ -2,6 +2,7 @@
 
 #include "dem/core/vec3.h"
 
+#include <limits>
 #include <memory>
 
 namespace beltsim::dem {
@@ -11,7 +12,7 @@ enum class WallMotionKind
   fixed,
   translation, // x = X + v t
   rotation,    // angle = rate * t about an axis through a centre
-  oscillation  // angle = A sin(2 pi f t + phi) about an axis through a centre (rig sides)
+  oscillation  // angle = A sin(2 pi f t + phi) about an axis through a centre
 };
 
 struct WallMotionSettings
@@ -24,6 +25,10 @@ struct WallMotionSettings
   double amplitude = 0.0;       // oscillation A [rad]
   double frequency = 0.0;       // oscillation f [Hz]
   double phase = 0.0;           // oscillation phi [rad]
+  // The motion runs from start_time to stop_time, its own clock t counting from start_time
+  // (RigidMeshMotion) [s].
+  double start_time = 0.0;
+  double stop_time = std::numeric_limits<double>::infinity();
 };
 
 // Rigid placement at a time: x = centre + R (X - centre) + translation and

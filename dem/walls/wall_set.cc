@@ -20,6 +20,7 @@ int WallSet::add_mesh(TriangleMesh mesh)
 {
   meshes_.push_back(std::move(mesh));
   mesh_ids_.push_back(size());
+  motions_.emplace_back();
   candidates_.emplace_back();
   entries_.push_back({true, meshes_.size() - 1});
   candidates_current_ = false;
@@ -39,10 +40,16 @@ int WallSet::material(int wall) const
   return is_mesh(wall) ? mesh(wall).material() : plane(wall).material;
 }
 
-void WallSet::move_to(double t)
+void WallSet::set_motion(int wall, std::unique_ptr<MeshMotion> motion)
 {
-  for (auto& m : meshes_)
-    m.move_to(t);
+  motions_.at(index_of(wall, true)) = std::move(motion);
+}
+
+void WallSet::place_meshes(double t, double dt, const WallContactList& last_contacts)
+{
+  for (std::size_t m = 0; m < meshes_.size(); ++m)
+    if (motions_[m])
+      motions_[m]->place({t, dt, mesh_ids_[m], last_contacts}, meshes_[m]);
 }
 
 double WallSet::max_displacement() const

@@ -1,9 +1,11 @@
 #pragma once
 
 #include "dem/walls/mesh_candidates.h"
+#include "dem/walls/mesh_motion.h"
 #include "dem/walls/plane_wall.h"
 #include "dem/walls/triangle_mesh.h"
 
+#include <memory>
 #include <vector>
 
 namespace beltsim::dem {
@@ -30,8 +32,11 @@ public:
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }
   const MeshCandidates& candidates(std::size_t mesh_index) const { return candidates_[mesh_index]; }
 
-  // Moves the meshes with prescribed kinematics to time t.
-  void move_to(double t);
+  // The motion of mesh wall `wall` from now on (null: it stays where it is).
+  void set_motion(int wall, std::unique_ptr<MeshMotion> motion);
+  MeshMotion* motion(int wall) { return motions_.at(index_of(wall, true)).get(); }
+  // Places every moving mesh at time level t; `last_contacts` are the step before's.
+  void place_meshes(double t, double dt, const WallContactList& last_contacts);
   // Largest mesh vertex displacement since the last rebuild_candidates().
   double max_displacement() const;
   // Rebuilds the mesh candidates and the near particles for the current particle positions.
@@ -55,6 +60,7 @@ private:
   std::vector<int> plane_ids_;
   std::vector<TriangleMesh> meshes_;
   std::vector<int> mesh_ids_;
+  std::vector<std::unique_ptr<MeshMotion>> motions_; // by mesh index
   std::vector<MeshCandidates> candidates_;
   std::vector<std::size_t> near_;
   bool candidates_current_ = false;

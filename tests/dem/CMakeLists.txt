@@ -12,6 +12,7 @@ set(dem_tests
   system/particle_contacts
   system/dem_system
   system/restart
+  system/run_control
   system/force_buffers
   system/wall_contacts
   walls/triangle_mesh

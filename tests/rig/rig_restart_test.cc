@@ -47,13 +47,14 @@ TEST(RigRestart, ContinuesBitIdentically)
 
   // Pad series with 17 significant digits: identical, the samples after the restart included.
   // (Any difference in the particle state would grow into the pad forces within a few hundred
-  // steps.)  The restart files are not compared byte by byte: the DEM writes its pair histories
-  // with their uninitialised padding bytes.
+  // steps.)  The final restart files too, byte for byte: particles, histories and every
+  // sensor's state.
   const std::string pads = read(straight + "/pads.csv");
   EXPECT_GT(pads.size(), 200u * 4 * 17); // 200 samples of four pads
   EXPECT_EQ(pads, read(second + "/pads.csv"));
-  // The continued run measured only the second half itself: its summary must still cover all.
-  // Profiles are merged from force-time integrals, exact up to rounding.
+  EXPECT_EQ(read(straight + "/restart.bin"), read(second + "/restart.bin"));
+  // The continued run measured only the second half itself: its summary must still cover all,
+  // from the profiles' force-time integrals that the restart carried.
   const auto sa = a.summary(), sc = c.summary();
   EXPECT_EQ(sc["cycles_run"], 2.0);
   EXPECT_EQ(sa["particles"], sc["particles"]);

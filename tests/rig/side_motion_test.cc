@@ -72,9 +72,10 @@ TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
   g.mean_side_angle = 35.0 * deg;
   g.surcharge_angle = 15.0 * deg;
   const DriveSideAngle drive(paper_drive());
-  const SideKinematics left(g, Side::left, drive, 1.0), right(g, Side::right, drive, 1.0);
+  TroughSideMotion motion(g, drive, 1.0);
+  const dem::WallContactList no_contacts;
   dem::TriangleMesh mesh = trough_mesh(g, 0.01, 0);
-  place_trough(mesh, g, left, right, 1.1); // phase 0.25: closed
+  motion.place({1.1, 0.0, 0, no_contacts}, mesh); // phase 0.25: closed
   const double beta = drive.angle(0.1);
   for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
     const auto side = moving_side(g, mesh.reference_vertex(v));
@@ -90,7 +91,7 @@ TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
     // Vertex velocity: |ω × r| = (dβ/dt) r.
     EXPECT_NEAR(mesh.vertex_velocity(v).norm(), drive.rate(0.1) * g.side_length, 1e-12);
   }
-  place_trough(mesh, g, left, right, 1.05); // closing, mid-stroke
+  motion.place({1.05, 0.0, 0, no_contacts}, mesh); // closing, mid-stroke
   for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
     const auto side = moving_side(g, mesh.reference_vertex(v));
     if (!side)

@@ -1,8 +1,11 @@
 #include "../dem_test_scene.h"
 #include "../walls/mesh_builders.h"
 #include "dem/particles/lattice_insertion.h"
+#include "dem/sensors/load_profile.h"
+#include "dem/sensors/pressure_pad.h"
 #include "dem/system/restart.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -30,8 +33,8 @@ DemSystem scene()
   rock.axis = Vec3::UnitX();
   rock.amplitude = 0.05;
   rock.frequency = 5.0;
-  floor.set_kinematics(rock);
-  dem.walls().add_mesh(std::move(floor));
+  const int wall = dem.walls().add_mesh(std::move(floor));
+  dem.walls().set_motion(wall, std::make_unique<RigidMeshMotion>(rock));
   SizeDistributionSettings sizes;
   sizes.kind = SizeDistributionKind::uniform_diameter;
   sizes.d_min = 0.003;
@@ -43,19 +46,91 @@ DemSystem scene()
   return dem;
 }
 
+// The scene with a pressure pad and a load profile on its floor.
+DemSystem scene_with_sensors()
+{
+  DemSystem dem = scene();
+  PressurePadSettings pad;
+  pad.name = "floor pad";
+  pad.centre = Vec3(0.015, 0.0, 0.0);
+  pad.length_u = pad.length_v = 0.02;
+  pad.interval = 2e-3; // 200 steps: the restart at step 8000 falls on a sample boundary
+  dem.add_sensor(std::make_unique<PressurePad>(pad));
+  LoadProfileSettings profile;
+  profile.name = "floor profile";
+  profile.origin = Vec3(0.0, -0.015, 0.0);
+  profile.direction = Vec3::UnitY();
+  profile.bin_width = 0.005;
+  profile.n_bins = 6;
+  profile.lateral_width = 0.03;
+  ProfileWindow all, band;
+  all.name = "all";
+  band.name = "band";
+  band.frequency = 5.0;
+  band.phase_centre = 0.25;
+  profile.windows = {all, band};
+  dem.add_sensor(std::make_unique<LoadProfile>(profile));
+  return dem;
+}
+
+const PressurePad& pad_of(const DemSystem& dem)
+{
+  return dynamic_cast<const PressurePad&>(*dem.sensors()[0]);
+}
+const LoadProfile& profile_of(const DemSystem& dem)
+{
+  return dynamic_cast<const LoadProfile&>(*dem.sensors()[1]);
+}
+
+// A scene run 12000 steps straight through, with a restart written at step 8000 (which
+// rebuilds the neighbour lists), and a fresh one that reads that file and runs the rest.
+template <class Scene>
+std::pair<DemSystem, DemSystem> straight_and_restarted(Scene make)
+{
+  std::pair<DemSystem, DemSystem> runs{make(), make()};
+  runs.first.run(8000);
+  std::stringstream file;
+  write_restart(runs.first, file);
+  runs.first.run(4000);
+  read_restart(runs.second, file);
+  runs.second.run(4000);
+  return runs;
+}
+
 } // namespace
+
+TEST(Restart, SensorsContinueWithWhatTheyMeasuredBefore)
+{
+  const auto [a, b] = straight_and_restarted(scene_with_sensors);
+
+  const TimeSeries &pa = pad_of(a).pressure(), &pb = pad_of(b).pressure();
+  ASSERT_EQ(pa.value.size(), 60u); // 12000 steps of 1e-5 s in samples of 2 ms
+  EXPECT_GT(*std::max_element(pa.value.begin(), pa.value.end()), 0.0); // the pad is loaded
+  EXPECT_EQ(pa.time, pb.time);
+  EXPECT_EQ(pa.value, pb.value);
+  for (std::size_t w = 0; w < 2; ++w) {
+    EXPECT_EQ(profile_of(a).accumulated_time(w), profile_of(b).accumulated_time(w)) << w;
+    EXPECT_EQ(profile_of(a).pressure(w), profile_of(b).pressure(w)) << w;
+  }
+  EXPECT_GT(profile_of(a).accumulated_time(1), 0.0);
+  EXPECT_LT(profile_of(a).accumulated_time(1), 0.5 * profile_of(a).accumulated_time(0));
+}
+
+TEST(Restart, ASensorTheFileDoesNotNameStartsAfresh)
+{
+  DemSystem a = scene();
+  a.run(2000);
+  std::stringstream file;
+  write_restart(a, file);
+  DemSystem b = scene_with_sensors();
+  read_restart(b, file);
+  b.run(400);
+  EXPECT_EQ(pad_of(b).pressure().value.size(), 2u); // only what it measured after the restart
+}
 
 TEST(Restart, ContinuesBitIdentically)
 {
-  DemSystem a = scene();
-  a.run(8000);
-  std::stringstream file;
-  write_restart(a, file);
-  a.run(4000);
-
-  DemSystem b = scene();
-  read_restart(b, file);
-  b.run(4000);
+  const auto [a, b] = straight_and_restarted(scene);
 
   ASSERT_GT(a.pair_contacts(), 30u); // a settled heap, not a gas
   ASSERT_EQ(a.particles().n_owned(), b.particles().n_owned());

@@ -1,11 +1,12 @@
-#include "rig/interrupt.h"
+#include "dem/system/interrupt.h"
 
 #include <csignal>
 
-namespace beltsim::rig {
+namespace beltsim::dem {
 namespace {
 
 volatile std::sig_atomic_t interrupted = 0;
+int depth = 0; // guards alive; set and read on the main thread only
 
 extern "C" void on_interrupt(int)
 {
@@ -14,14 +15,18 @@ extern "C" void on_interrupt(int)
 
 } // namespace
 
-InterruptGuard::InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt))
+InterruptGuard::InterruptGuard()
 {
+  if (depth++ > 0)
+    return;
+  previous_ = std::signal(SIGINT, on_interrupt);
   interrupted = 0;
 }
 
 InterruptGuard::~InterruptGuard()
 {
-  std::signal(SIGINT, previous_);
+  if (--depth == 0)
+    std::signal(SIGINT, previous_);
 }
 
 bool InterruptGuard::requested()
@@ -34,4 +39,4 @@ void InterruptGuard::request()
   interrupted = 1;
 }
 
-} // namespace beltsim::rig
+} // namespace beltsim::dem

@@ -1,0 +1,75 @@
+#include "dem/system/run_control.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace beltsim::dem {
+
+RunControl::RunControl(DemSystem& dem, std::ostream* progress, std::string label,
+                       long planned_steps, double interval_seconds)
+    : dem_(dem), out_(progress), label_(std::move(label)), planned_(planned_steps),
+      interval_(interval_seconds), start_(clock::now()), last_(start_)
+{
+}
+
+void RunControl::set_checkpoint(long every, long origin_step, std::function<void()> write)
+{
+  checkpoint_every_ = every;
+  checkpoint_origin_ = origin_step;
+  checkpoint_ = std::move(write);
+}
+
+double RunControl::elapsed_seconds() const
+{
+  return std::chrono::duration<double>(clock::now() - start_).count();
+}
+
+bool RunControl::advance(long steps)
+{
+  if (out_ && !dem_.prepared())
+    *out_ << label_ << ": " << dem_.check_time_step().message << std::endl;
+  advance_end_ = done_ + steps;
+  for (long k = 0; k < steps; ++k) {
+    if (interrupted())
+      return false;
+    dem_.step();
+    ++done_;
+    particle_steps_ += static_cast<double>(dem_.particles().n_owned());
+    const long since = dem_.step_count() - checkpoint_origin_;
+    if (checkpoint_every_ > 0 && since > 0 && since % checkpoint_every_ == 0 && checkpoint_)
+      checkpoint_();
+    // Reading the clock every step would cost more than it tells.
+    if (out_ && done_ % 200 == 0 &&
+        std::chrono::duration<double>(clock::now() - last_).count() >= interval_)
+      report();
+  }
+  return true;
+}
+
+bool RunControl::advance_to(double t)
+{
+  return advance(std::max(0L, std::lround((t - dem_.time()) / dem_.settings().time_step)));
+}
+
+void RunControl::report()
+{
+  last_ = clock::now();
+  const double elapsed = elapsed_seconds();
+  const long total = planned_ > 0 ? planned_ : advance_end_;
+  const double eta = elapsed / static_cast<double>(done_) * static_cast<double>(total - done_);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s: %s%st = %.4g s, step %ld/%ld, %.3g particle-steps/s, ETA %.0f s",
+                label_.c_str(), stage_.c_str(), stage_.empty() ? "" : ", ", dem_.time(), done_,
+                total, particle_steps_ / elapsed, std::max(0.0, eta));
+  *out_ << line;
+  if (status_)
+    *out_ << ", " << status_();
+  if (dem_.wall_contacts_dropped() > 0)
+    *out_ << "; WARNING: " << dem_.wall_contacts_dropped() << " particle-steps touched more than "
+          << ParticleStore::max_wall_contacts << " walls, extra contacts left out";
+  *out_ << std::endl;
+}
+
+} // namespace beltsim::dem
