@@ -3,6 +3,7 @@
 #include "app/case_parameters.h"
 #include "app/command_registry.h"
 #include "app/input_error.h"
+#include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
 
 #include <chrono>
@@ -19,6 +20,7 @@ namespace {
 constexpr int exit_success = 0;
 constexpr int exit_runtime_failure = 1;
 constexpr int exit_bad_input = 2;
+constexpr int exit_interrupted = 130; // 128 + SIGINT, as shells report it
 
 struct Arguments
 {
@@ -166,7 +168,8 @@ int run(const std::vector<std::string>& argv)
   summary["output_dir"] = context.output_dir.string();
   if (args.json)
     std::cout << summary.dump() << std::endl;
-  return exit_success;
+  // An interrupted run has written what it measured, but scripts must not take it as complete.
+  return dem::InterruptGuard::requested() ? exit_interrupted : exit_success;
 }
 
 } // namespace
@@ -179,8 +182,9 @@ int run_cli(int argc, char** argv)
     std::cerr << "beltsim: bad input: " << error.what() << "\n";
     return exit_bad_input;
   } catch (const std::exception& error) {
+    // A scene that cannot stop half-way throws when interrupted (dem::Interrupted).
     std::cerr << "beltsim: error: " << error.what() << "\n";
-    return exit_runtime_failure;
+    return dem::InterruptGuard::requested() ? exit_interrupted : exit_runtime_failure;
   }
 }
 

@@ -17,7 +17,7 @@ nlohmann::json ProcessResult::summary() const
                                           end - (start == std::string::npos ? 0 : start + 1) + 1));
 }
 
-ProcessResult run_beltsim(const std::string& arguments)
+ProcessResult run_beltsim(const std::string& arguments, const std::string& launcher)
 {
   // ctest runs tests in parallel processes: every call gets its own file.
   static int calls = 0;
@@ -25,7 +25,8 @@ ProcessResult run_beltsim(const std::string& arguments)
   std::filesystem::create_directories(err_dir);
   const std::string err_file =
       (err_dir / (std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt")).string();
-  const std::string command = std::string(BELTSIM_BINARY) + " " + arguments + " 2>" + err_file;
+  const std::string command =
+      launcher + " " + std::string(BELTSIM_BINARY) + " " + arguments + " 2>" + err_file;
   FILE* pipe = ::popen(command.c_str(), "r");
   ProcessResult result{-1, "", ""};
   char buffer[4096];

@@ -15,8 +15,9 @@ struct ProcessResult
   nlohmann::json summary() const;
 };
 
-/// `arguments` is appended to the binary's path as a shell command line.
-ProcessResult run_beltsim(const std::string& arguments);
+/// `arguments` is appended to the binary's path as a shell command line; `launcher`, if given,
+/// goes before it (e.g. `timeout --preserve-status -s INT 5` to press Ctrl-C after 5 s).
+ProcessResult run_beltsim(const std::string& arguments, const std::string& launcher = "");
 
 /// A fresh, empty folder under the test's working directory.
 std::string fresh_directory(const std::string& name);

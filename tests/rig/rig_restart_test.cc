@@ -78,6 +78,16 @@ TEST(RigRestart, ContinuesBitIdentically)
   expect_same_profiles(sa, d.summary());
 }
 
+TEST(RigRestart, CtrlCStopsTheRunWithExitCode130AndARestartFile)
+{
+  const std::string dir = fresh_directory("rig_interrupted");
+  const ProcessResult r = run_beltsim(short_rig + "--set measurement/cycles=1000 --output " + dir,
+                                      "timeout --preserve-status -s INT 8");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/restart.bin"));
+}
+
 TEST(RigRestart, RejectsAMissingFile)
 {
   const ProcessResult r =

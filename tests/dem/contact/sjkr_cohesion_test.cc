@@ -52,8 +52,21 @@ TEST(SjkrCohesion, SphereSettlesWhereHertzBalancesTheCohesiveForce)
 
 TEST(SjkrCohesion, OffByDefault)
 {
-  // Without cohesion a sphere placed just touching a plane, with no gravity, stays unloaded.
-  EXPECT_LT(settled_overlap(0.0, 2.5e-3), 1e-8);
+  // A sphere pressed slightly into a plane, without gravity: with the default pair properties
+  // the Hertz force pushes it off and it leaves; with cohesion it stays, since at small
+  // overlaps the attraction k_c pi 2 r d outgrows the Hertz force ~ d^(3/2).
+  const double r = 2.5e-3;
+  const auto leaves = [&](const PairProperties& pair) {
+    DemSystem dem(test::quiet_settings(1e-6), test::single_material(pair));
+    dem.walls().add_plane({Vec3::Zero(), Vec3::UnitZ(), 0, Vec3::Zero()});
+    dem.add_particle(Vec3(0, 0, r * (1.0 - 1e-4)), r, 0);
+    dem.run(20000);
+    return dem.particles().x[0].z() > r && dem.particles().v[0].z() > 0.0;
+  };
+  EXPECT_TRUE(leaves(PairProperties{}));
+  PairProperties cohesive;
+  cohesive.cohesion_energy_density = 2e5;
+  EXPECT_FALSE(leaves(cohesive)); // the same start with the weakest cohesion of the test above
 }
 
 } // namespace beltsim::dem
