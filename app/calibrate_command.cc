@@ -41,26 +41,31 @@ void CalibrateCommand::parse_parameters(dealii::ParameterHandler& prm)
                      " is the start value and must lie inside [calibration/lower bound, "
                      "calibration/upper bound]");
   const auto sizes = dem::make_size_distribution(material_.size_distribution);
+  dem_.check_time_step(materials(start), sizes->min_diameter());
   if (calibration_.test.cylinder_diameter < 6 * sizes->max_diameter())
     throw InputError("calibration/cylinder diameter must be at least 6 particle diameters (" +
                      std::to_string(6 * sizes->max_diameter()) + " m)");
   prm_ = &prm;
 }
 
-calibration::LiftedCylinderResult CalibrateCommand::measure(double value) const
+dem::MaterialTable CalibrateCommand::materials(double value) const
 {
   MaterialParameters trial = material_;
   (calibration_.parameter == "rolling friction" ? trial.rolling_friction
                                                 : trial.particle_friction) = value;
   // The floor is as rough as the material itself; the tube is an end wall.  In the order of
   // calibration::LiftedCylinderMaterials.
-  const dem::MaterialTable materials =
-      dem::particles_and_walls(trial.particle_material(), trial.particle_pair(),
-                               {{"floor", trial.particle_pair()}, {"tube", trial.end_wall_pair()}});
+  return dem::particles_and_walls(
+      trial.particle_material(), trial.particle_pair(),
+      {{"floor", trial.particle_pair()}, {"tube", trial.end_wall_pair()}});
+}
+
+calibration::LiftedCylinderResult CalibrateCommand::measure(double value) const
+{
   calibration::LiftedCylinderSettings test = calibration_.test;
   test.seed = dem_.seed;
-  return calibration::run_lifted_cylinder(test, dem_.settings, materials, scene_ids,
-                                          trial.size_distribution);
+  return calibration::run_lifted_cylinder(test, dem_.settings, materials(value), scene_ids,
+                                          material_.size_distribution);
 }
 
 std::string CalibrateCommand::calibrated_material_section(double value) const

@@ -23,6 +23,8 @@ public:
   nlohmann::json run(const RunContext& context) override;
 
 private:
+  /// The test's material table with the calibrated parameter set to `value`.
+  dem::MaterialTable materials(double value) const;
   /// One lifted-cylinder test with the calibrated parameter set to `value`.
   calibration::LiftedCylinderResult measure(double value) const;
   /// The `material` subsection as used, with the calibrated value in place.

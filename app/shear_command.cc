@@ -32,7 +32,9 @@ void ShearCommand::parse_parameters(dealii::ParameterHandler& prm)
   material_.parse(prm);
   dem_.parse(prm);
   shear_.parse(prm);
-  const double d_max = dem::make_size_distribution(material_.size_distribution)->max_diameter();
+  const auto sizes = dem::make_size_distribution(material_.size_distribution);
+  const double d_max = sizes->max_diameter();
+  dem_.check_time_step(materials(), sizes->min_diameter());
   const auto& t = shear_.test;
   if (std::min({t.length, t.width, t.height}) < 5 * d_max)
     throw InputError("shear/cell length, shear/cell width and shear/fill height must each be at "
@@ -40,11 +42,15 @@ void ShearCommand::parse_parameters(dealii::ParameterHandler& prm)
                      std::to_string(5 * d_max) + " m)");
 }
 
+dem::MaterialTable ShearCommand::materials() const
+{
+  return calibration::periodic_shear_materials(material_.particle_material(),
+                                               material_.particle_pair());
+}
+
 nlohmann::json ShearCommand::run(const RunContext& context)
 {
   const int threads = dem_.apply_threads();
-  const dem::MaterialTable materials = calibration::periodic_shear_materials(
-      material_.particle_material(), material_.particle_pair());
 
   nlohmann::json tests = nlohmann::json::array();
   std::ostringstream csv;
@@ -57,7 +63,7 @@ nlohmann::json ShearCommand::run(const RunContext& context)
     test.normal_stress = stress;
     test.seed = dem_.seed;
     const calibration::PeriodicShearResult r = calibration::run_periodic_shear(
-        test, dem_.settings, materials, scene_ids, material_.size_distribution, &std::cerr);
+        test, dem_.settings, materials(), scene_ids, material_.size_distribution, &std::cerr);
     particles = r.particles;
     const double tau = r.friction_coefficient * r.normal_stress;
     s_tau_sigma += tau * r.normal_stress;

@@ -23,6 +23,9 @@ public:
   nlohmann::json run(const RunContext& context) override;
 
 private:
+  /// The cell's material table (periodic_shear_materials).
+  dem::MaterialTable materials() const;
+
   MaterialParameters material_{};
   DemParameters dem_{};
   ShearParameters shear_{};

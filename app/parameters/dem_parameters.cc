@@ -1,6 +1,8 @@
 #include "app/parameters/dem_parameters.h"
 
 #include "app/case_parameters.h"
+#include "app/input_error.h"
+#include "dem/system/time_step_check.h"
 
 #include <omp.h>
 
@@ -57,6 +59,20 @@ void DemParameters::parse(dealii::ParameterHandler& prm)
   settings.skin = prm.get_double("skin");
   seed = static_cast<std::uint64_t>(prm.get_integer("seed"));
   prm.leave_subsection();
+}
+
+void DemParameters::check_time_step(const dem::MaterialTable& materials, double min_diameter) const
+{
+  const auto model = dem::make_contact_model(settings.contact_model);
+  const dem::CoefficientTable coefficients(*model, materials);
+  dem::ParticleStore smallest;
+  smallest.add(0, dem::Vec3::Zero(), 0.5 * min_diameter, materials.material(0).density, 0);
+  try {
+    dem::check_time_step(settings.time_step, settings.max_time_step_fraction, *model, materials,
+                         coefficients, smallest);
+  } catch (const std::runtime_error& error) {
+    throw InputError("dem/time step: " + std::string(error.what()));
+  }
 }
 
 int DemParameters::apply_threads() const

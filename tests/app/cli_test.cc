@@ -170,6 +170,20 @@ TEST(Cli, EveryShippedCaseIsValid)
   EXPECT_FALSE(std::filesystem::exists(dir + "/out")) << "--check wrote an output folder";
 }
 
+TEST(Cli, CheckRefusesATimeStepAboveTheStableLimit)
+{
+  // 1 ms is far above 20 % of the Rayleigh time of 10 mm spheres (about 0.2 ms): without the
+  // check here the run would start, write its folder and fail at its first step.
+  for (const auto& [command, file] : {std::pair{"calibrate", "calibrate_river_sand.prm"},
+                                      std::pair{"shear", "shear_gravel.prm"}}) {
+    const auto r = run_beltsim(std::string(command) + " " + cases + file +
+                               " --set \"dem/time step=1e-3\" --check");
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("dem/time step"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("must not exceed"), std::string::npos) << r.err;
+  }
+}
+
 TEST(Cli, CheckReportsBadInputLikeARun)
 {
   const auto r = run_beltsim("rig " + cases + "rig_default.prm --set \"rig/frequency=-1\" --check");
