@@ -12,6 +12,7 @@ beltsim_plain_library(beltsim_dem SOURCES
   neighbour/verlet_list.cc
   particles/lattice_insertion.cc
   particles/particle_store.cc
+  particles/random_insertion.cc
   particles/size_distribution.cc
   sensors/contact_monitor.cc
   sensors/load_profile.cc

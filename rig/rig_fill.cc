@@ -1,84 +1,14 @@
 #include "rig/rig_fill.h"
 
 #include "dem/particles/lattice_insertion.h"
+#include "dem/particles/random_insertion.h"
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <random>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace beltsim::rig {
-namespace {
-
-// Random sequential insertion of non-overlapping spheres in the box [lower, upper] where
-// `inside` holds, as LIGGGHTS's insert/pack: the count that would fill `fraction` of the
-// accepted volume (estimated by sampling), each particle tried at up to 50 random positions.
-// Random insertion jams near a solid fraction of 0.38, so the count reached may be lower.
-std::vector<dem::InsertedParticle>
-random_insertion(const dem::Vec3& lower, const dem::Vec3& upper, const dem::SizeDistribution& sizes,
-                 double fraction, std::mt19937_64& rng,
-                 const std::function<bool(const dem::Vec3&, double)>& inside)
-{
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const dem::Vec3 span = upper - lower;
-  const auto draw = [&] {
-    return dem::Vec3(lower.x() + span.x() * u01(rng), lower.y() + span.y() * u01(rng),
-                     lower.z() + span.z() * u01(rng));
-  };
-  const double d_max = sizes.max_diameter();
-  int hits = 0;
-  const int samples = 100000;
-  for (int k = 0; k < samples; ++k)
-    hits += inside(draw(), 0.5 * d_max) ? 1 : 0;
-  const double volume = span.x() * span.y() * span.z() * hits / samples;
-  // Mean particle volume of the distribution, by sampling.
-  double v_mean = 0.0;
-  for (int k = 0; k < 1000; ++k)
-    v_mean += std::numbers::pi / 6.0 * std::pow(sizes.sample(rng), 3) / 1000.0;
-  const auto target = static_cast<std::size_t>(fraction * volume / v_mean);
-
-  // Hash grid of cell size d_max: a new sphere can only overlap spheres in the 27 cells around.
-  const auto cell = [&](const dem::Vec3& x) {
-    return std::array<long, 3>{std::lround(std::floor((x.x() - lower.x()) / d_max)),
-                               std::lround(std::floor((x.y() - lower.y()) / d_max)),
-                               std::lround(std::floor((x.z() - lower.z()) / d_max))};
-  };
-  const auto hash = [](long i, long j, long k) {
-    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
-  };
-  std::unordered_multimap<long, std::size_t> grid;
-  std::vector<dem::InsertedParticle> out;
-  for (std::size_t n = 0; n < target; ++n) {
-    const double r = 0.5 * sizes.sample(rng);
-    for (int attempt = 0; attempt < 50; ++attempt) {
-      const dem::Vec3 x = draw();
-      if (!inside(x, r))
-        continue;
-      const auto c = cell(x);
-      bool free = true;
-      for (long i = c[0] - 1; i <= c[0] + 1 && free; ++i)
-        for (long j = c[1] - 1; j <= c[1] + 1 && free; ++j)
-          for (long k = c[2] - 1; k <= c[2] + 1 && free; ++k) {
-            const auto range = grid.equal_range(hash(i, j, k));
-            for (auto it = range.first; it != range.second && free; ++it) {
-              const dem::InsertedParticle& q = out[it->second];
-              const double reach = r + q.radius;
-              free = (q.x - x).squaredNorm() >= reach * reach;
-            }
-          }
-      if (!free)
-        continue;
-      grid.emplace(hash(c[0], c[1], c[2]), out.size());
-      out.push_back({x, r});
-      break;
-    }
-  }
-  return out;
-}
-
-} // namespace
 
 FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDistribution& sizes,
                     int material, const FillSettings& s, const Stepper& advance)
@@ -118,8 +48,8 @@ FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDi
       return x.x() >= r && x.x() <= g.length - r && x.z() <= s.pour_height - r &&
              g.inside_trough(x.y(), x.z(), r);
     };
-    generated = random_insertion({0.0, -y_top, 0.0}, {g.length, y_top, s.pour_height}, sizes,
-                                 s.pour_fraction, rng, inside);
+    generated = dem::random_insertion({0.0, -y_top, 0.0}, {g.length, y_top, s.pour_height}, sizes,
+                                      s.pour_fraction, rng, inside);
   }
   for (const auto& q : generated)
     dem.add_particle(q.x, q.radius, material);

@@ -2,6 +2,7 @@
 set(dem_tests
   core/adaptive_partition
   particles/size_distribution
+  particles/random_insertion
   contact/restitution
   contact/hertz_mindlin
   contact/linear_spring_dashpot
