@@ -26,6 +26,7 @@ find_package(GTest REQUIRED)
 include(cmake/BeltsimTargets.cmake)
 
 add_subdirectory(theory)
+add_subdirectory(analysis)
 add_subdirectory(output)
 add_subdirectory(dem)
 add_subdirectory(fem)

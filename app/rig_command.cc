@@ -8,7 +8,6 @@
 #include "output/hdf5_file.h"
 #include "output/plot_script.h"
 #include "output/sensor_series.h"
-#include "theory/krause_hettler_wedge.h"
 
 #include <cstdio>
 #include <fstream>
@@ -16,7 +15,6 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
-#include <tuple>
 
 namespace beltsim::app {
 namespace {
@@ -28,6 +26,28 @@ std::string key(std::string name)
     if (c == ' ')
       c = '_';
   return name;
+}
+
+// The simulation's measurements as the plain data the reduction takes.
+rig::RigRecording recording(const rig::RigSimulation& sim)
+{
+  const rig::RigSettings& s = sim.settings();
+  rig::RigRecording r;
+  for (std::size_t k = 0; k < sim.pads().size(); ++k) {
+    dem::TimeSeries series = sim.pad_series(k);
+    r.pads.push_back({sim.pads()[k].name, std::move(series.time), std::move(series.value)});
+  }
+  r.sample_interval = s.pads.sample_interval;
+  r.profiles.distance = sim.profile(rig::Side::left)->bin_centres();
+  r.profiles.left_closed = sim.profile_pressure(rig::Side::left, 0);
+  r.profiles.left_open = sim.profile_pressure(rig::Side::left, 1);
+  r.profiles.right_closed = sim.profile_pressure(rig::Side::right, 0);
+  r.profiles.right_open = sim.profile_pressure(rig::Side::right, 1);
+  r.clock = sim.clock();
+  r.open = {s.measurement.open_phase, s.measurement.phase_half_width};
+  r.closed = {s.measurement.closed_phase, s.measurement.phase_half_width};
+  r.loaded_length = s.geometry.loaded_side_length;
+  return r;
 }
 
 } // namespace
@@ -53,48 +73,53 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
              pads_.length);
   rig_.settings.fill.seed = dem_.seed;
   try {
-    std::tie(kh_active_pressure_, kh_passive_pressure_) = kh_pressures(material_.bulk_density);
+    kh_ = kh_pressures(material_.bulk_density);
   } catch (const std::invalid_argument& error) {
     throw InputError("trough/material: " + std::string(error.what()));
   }
 }
 
-std::pair<double, double> RigCommand::kh_pressures(double bulk_density) const
+theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
 {
   // The wedge of the same material on the same side, as `beltsim theory` computes it.
-  using namespace theory;
-  const KrauseHettlerWedge wedge(
+  return theory::wedge_pad_pressures(
       {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
       {material_.internal_friction_angle, material_.wall_friction_angle, material_.surcharge_angle,
-       bulk_density});
-  const auto pressure = [&](EarthPressureState state) {
-    return pad_normal_load(wedge.solve_closed_form(state).thrust, material_.wall_friction_angle,
-                           pads_.length, trough_.loaded_wing_length)
-        .normal_pressure;
-  };
-  return {pressure(EarthPressureState::active), pressure(EarthPressureState::passive)};
+       bulk_density},
+      pads_.length);
 }
 
 nlohmann::json RigCommand::run(const RunContext& context)
 {
-  const int threads = dem_.apply_threads();
-  const auto sizes = dem::make_size_distribution(material_.size_distribution);
+  // Held to the end: Ctrl-C stops the simulation, never the writing of what it measured.
+  dem::InterruptGuard interrupt;
+  simulate(context);
+  const Summary summary = summarise();
+  report(summary);
+  write(context, summary);
+  return summary.json;
+}
+
+void RigCommand::simulate(const RunContext& context)
+{
+  threads_ = dem_.apply_threads();
+  sizes_ = dem::make_size_distribution(material_.size_distribution);
   const dem::MaterialTable materials =
       rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
                               material_.belt_pair(), material_.end_wall_pair());
-  dem::InterruptGuard interrupt;
-  rig::RigSimulation sim(rig_.settings, dem_.settings, materials, *sizes, rig_.make_motion(),
-                         &std::cerr);
+  sim_ = std::make_unique<rig::RigSimulation>(rig_.settings, dem_.settings, materials, *sizes_,
+                                              rig_.make_motion(), &std::cerr);
+  rig::RigSimulation& sim = *sim_;
   if (snapshots_.snapshot_interval > 0.0)
     sim.dem().add_sensor(
         std::make_unique<output::DemSnapshots>(context.output_dir, snapshots_.snapshot_interval));
-  const dem::ContactMonitor& monitor =
-      sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
-  std::cerr << "rig: " << material_.name << ", " << threads << " threads\n";
-  const auto write_restart = [&] {
+  monitor_ =
+      &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
+  std::cerr << "rig: " << material_.name << ", " << threads_ << " threads\n";
+  const auto write_restart = [this, dir = context.output_dir] {
     std::ostringstream state(std::ios::binary);
-    sim.write_restart(state);
-    output::write_file_atomically(context.output_dir / "restart.bin", state.str());
+    sim_->write_restart(state);
+    output::write_file_atomically(dir / "restart.bin", state.str());
   };
   bool filled = true;
   if (rig_.restart_file.empty()) {
@@ -114,30 +139,35 @@ nlohmann::json RigCommand::run(const RunContext& context)
             << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
             << fill.kinetic_energy << " J, " << sim.fill_seconds() << " s\n";
   sim.set_checkpoint(rig_.checkpoint_cycles, write_restart);
-  const double cycles_before = sim.cycles_run();
-  const bool finished = filled && sim.oscillate();
-  if (!finished)
+  cycles_before_ = sim.cycles_run();
+  finished_ = filled && sim.oscillate();
+  if (!finished_)
     std::cerr << "rig: interrupted; writing what was measured and restart.bin\n";
   write_restart(); // to continue or extend the run (restart/file)
   if (!filled)
     throw std::runtime_error("rig: interrupted while filling; restart.bin holds the DEM state, "
                              "but a fill cannot be continued");
+}
 
-  const rig::RigResults results = rig::analyse_rig(sim);
-  const rig::ProfileSummary& open = results.profile.open_summary;
-  const rig::ProfileSummary& closed = results.profile.closed_summary;
-  const double cycles_now = sim.cycles_run() - cycles_before;
+RigCommand::Summary RigCommand::summarise() const
+{
+  rig::RigSimulation& sim = *sim_;
+  const rig::FillReport& fill = sim.fill_report();
+  Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}};
+  const rig::RigResults& results = out.results;
+  const analysis::ProfileSummary& open = results.profile.open_summary;
+  const analysis::ProfileSummary& closed = results.profile.closed_summary;
+  const double cycles_now = sim.cycles_run() - cycles_before_;
   const double cycle_seconds = cycles_now > 0.0 ? sim.oscillation_seconds() / cycles_now : 0.0;
 
-  const auto kh_dem = kh_pressures(fill.bulk_density);
   nlohmann::json pads = nlohmann::json::object();
   for (const rig::PadResult& p : results.pads)
     pads[key(p.name)] = {{"open_mean_Pa", p.open_mean},
                          {"closed_mean_Pa", p.closed_mean},
                          {"dominant_frequency_Hz", p.dominant_frequency}};
-  nlohmann::json summary = {
+  out.json = {
       {"material", material_.name},
-      {"interrupted", !finished},
+      {"interrupted", !finished_},
       {"particles", fill.particles},
       {"fill_mass_kg", fill.mass},
       {"bulk_density", fill.bulk_density},
@@ -158,23 +188,31 @@ nlohmann::json RigCommand::run(const RunContext& context)
       {"open_peak_distance_m", open.peak_distance},
       {"closed_peak_distance_m", closed.peak_distance},
       {"closed_peak_fraction", closed.peak_fraction},
-      {"kh_active_pressure_Pa", kh_active_pressure_},
-      {"kh_passive_pressure_Pa", kh_passive_pressure_},
+      {"kh_active_pressure_Pa", kh_.active},
+      {"kh_passive_pressure_Pa", kh_.passive},
       {"kh_bulk_density", material_.bulk_density},
       // The same wedge with the bulk density the DEM fill reached: theory and DEM then carry
       // the same mass per trough length (docs/validation.md).
-      {"kh_active_pressure_dem_density_Pa", kh_dem.first},
-      {"kh_passive_pressure_dem_density_Pa", kh_dem.second},
+      {"kh_active_pressure_dem_density_Pa", out.kh_dem.active},
+      {"kh_passive_pressure_dem_density_Pa", out.kh_dem.passive},
       {"fill_kinetic_energy_J", fill.kinetic_energy},
       {"profile_distance_m", results.profile.distance},
       {"open_profile_Pa", results.profile.open},
       {"closed_profile_Pa", results.profile.closed},
       {"pads", pads},
-      {"threads", threads},
+      {"threads", threads_},
       {"fill_seconds", sim.fill_seconds()},
       {"seconds_per_cycle", cycle_seconds},
   };
+  return out;
+}
 
+void RigCommand::report(const Summary& summary) const
+{
+  const rig::FillReport& fill = sim_->fill_report();
+  const rig::RigResults& results = summary.results;
+  const analysis::ProfileSummary& open = results.profile.open_summary;
+  const analysis::ProfileSummary& closed = results.profile.closed_summary;
   char line[160];
   std::printf("Rig: %s, %zu particles, bulk density %.0f kg/m^3, %d cycles averaged\n",
               material_.name.c_str(), fill.particles, fill.bulk_density, results.cycles_used);
@@ -185,9 +223,9 @@ nlohmann::json RigCommand::run(const RunContext& context)
     std::fputs(line, stdout);
   }
   std::printf("  %-14s %12.0f %12.0f   (Krause-Hettler active / passive, %.0f kg/m^3)\n",
-              "KH wedge", kh_active_pressure_, kh_passive_pressure_, material_.bulk_density);
+              "KH wedge", kh_.active, kh_.passive, material_.bulk_density);
   std::printf("  %-14s %12.0f %12.0f   (the same at the DEM's %.0f kg/m^3)\n", "KH wedge",
-              kh_dem.first, kh_dem.second, fill.bulk_density);
+              summary.kh_dem.active, summary.kh_dem.passive, fill.bulk_density);
   std::printf("  profile mean   %12.0f %12.0f\n  profile max    %12.0f %12.0f\n",
               open.mean_pressure, closed.mean_pressure, open.max_pressure, closed.max_pressure);
   std::printf("  closed peak at %.3f m from the junction (%.0f %% of the loaded side)\n",
@@ -198,16 +236,13 @@ nlohmann::json RigCommand::run(const RunContext& context)
       std::printf("  %10.3f %10.0f %12.0f\n", results.profile.distance[b], results.profile.open[b],
                   results.profile.closed[b]);
   std::fflush(stdout);
-
-  write_outputs(context, sim, monitor, results, summary);
-  return summary;
 }
 
-void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulation& sim,
-                               const dem::ContactMonitor& monitor, const rig::RigResults& results,
-                               const nlohmann::json& summary) const
+void RigCommand::write(const RunContext& context, const Summary& summary) const
 {
   const auto& dir = context.output_dir;
+  const rig::RigResults& results = summary.results;
+  const rig::SideAngle& motion = sim_->motion();
   // Pad pressure time series: CSV and HDF5.
   std::ostringstream csv;
   csv.precision(std::numeric_limits<double>::max_digits10); // the samples as computed
@@ -246,16 +281,15 @@ void RigCommand::write_outputs(const RunContext& context, const rig::RigSimulati
   std::vector<double> phase, angle;
   for (int k = 0; k <= 100; ++k) {
     phase.push_back(k / 100.0);
-    angle.push_back(sim.motion().angle(k / 100.0 / sim.motion().frequency()) * 180.0 /
-                    std::numbers::pi);
+    angle.push_back(motion.angle(k / 100.0 / motion.frequency()) * 180.0 / std::numbers::pi);
   }
   h5.write("/motion/phase", phase, "cycle");
   h5.write("/motion/side_angle", angle, "deg");
-  output::write_sensor_series(h5, "/dem", monitor); // this run's part, fill included
+  output::write_sensor_series(h5, "/dem", *monitor_); // this run's part, fill included
   h5.set_attribute("/", "material", material_.name);
   h5.commit();
 
-  output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  output::write_file_atomically(dir / "summary.json", summary.json.dump(2) + "\n");
   output::run_plot_script(
       "plot_rig.py", {(dir / "rig.h5").string(), (dir / "summary.json").string(), dir.string()});
 }

@@ -11,8 +11,10 @@
 #include "app/parameters/trough_parameters.h"
 #include "dem/sensors/contact_monitor.h"
 #include "rig/rig_results.h"
+#include "rig/rig_simulation.h"
+#include "theory/wedge_pad_pressures.h"
 
-#include <utility>
+#include <memory>
 
 namespace beltsim::app {
 
@@ -29,9 +31,23 @@ public:
   nlohmann::json run(const RunContext& context) override;
 
 private:
-  void write_outputs(const RunContext& context, const rig::RigSimulation& sim,
-                     const dem::ContactMonitor& monitor, const rig::RigResults& results,
-                     const nlohmann::json& summary) const;
+  // What summarise() makes of the run: the reduced measurements, the Krause-Hettler pressures at
+  // the bulk density the fill reached, and the JSON summary.
+  struct Summary
+  {
+    rig::RigResults results;
+    theory::WedgePadPressures kh_dem;
+    nlohmann::json json;
+  };
+
+  // The steps of run(), in order; each uses what the one before left.
+  void simulate(const RunContext& context);  // fill or restart, oscillate, checkpoints
+  Summary summarise() const;                 // analysis, results and the JSON summary
+  void report(const Summary& summary) const; // the table on stdout
+  void write(const RunContext& context, const Summary& summary) const; // CSV, HDF5, JSON, plots
+
+  // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
+  theory::WedgePadPressures kh_pressures(double bulk_density) const;
 
   TroughParameters trough_{};
   MaterialParameters material_{};
@@ -39,10 +55,15 @@ private:
   RigParameters rig_{};
   DemParameters dem_{};
   SnapshotParameters snapshots_{};
-  // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
-  std::pair<double, double> kh_pressures(double bulk_density) const;
+  theory::WedgePadPressures kh_{}; // at material/bulk density
 
-  double kh_active_pressure_ = 0.0, kh_passive_pressure_ = 0.0; // [Pa] at material/bulk density
+  // Set by simulate().
+  int threads_ = 0;
+  std::unique_ptr<dem::SizeDistribution> sizes_; // the simulation refers to it
+  std::unique_ptr<rig::RigSimulation> sim_;
+  const dem::ContactMonitor* monitor_ = nullptr;
+  bool finished_ = false;      // all cycles ran, not interrupted
+  double cycles_before_ = 0.0; // cycles run before the restart this run continues
 };
 
 } // namespace beltsim::app

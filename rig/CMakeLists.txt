@@ -1,12 +1,9 @@
 # rig: the paper's oscillating test rig, an application built on the DEM engine.
 beltsim_plain_library(beltsim_rig SOURCES
-  phase_average.cc
-  profile_summary.cc
   rig_fill.cc
   rig_geometry.cc
   rig_results.cc
   rig_simulation.cc
   side_motion.cc
-  spectrum.cc
 )
-target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory)
+target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory beltsim_analysis)

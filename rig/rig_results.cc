@@ -1,81 +1,50 @@
 #include "rig/rig_results.h"
 
-#include "rig/spectrum.h"
-
 namespace beltsim::rig {
 namespace {
 
-std::vector<double> mean_of(const std::vector<double>& a, const std::vector<double>& b)
+PadResult analyse_pad(analysis::Series series, const RigRecording& r, int phase_bins)
 {
-  std::vector<double> m(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    m[i] = 0.5 * (a[i] + b[i]);
-  return m;
-}
-
-PadResult analyse_pad(std::string name, std::vector<double> time, std::vector<double> pressure,
-                      const CycleClock& clock, const MeasurementSettings& m, double interval,
-                      int phase_bins)
-{
-  PadResult r;
-  r.name = std::move(name);
-  r.time = std::move(time);
-  r.pressure = std::move(pressure);
-  r.trace = phase_average(r.time, r.pressure, clock, phase_bins);
-  r.open_mean = phase_window_mean(r.time, r.pressure, clock, m.open_phase, m.phase_half_width);
-  r.closed_mean = phase_window_mean(r.time, r.pressure, clock, m.closed_phase, m.phase_half_width);
-  std::vector<double> used;
-  for (std::size_t i = 0; i < r.time.size(); ++i)
-    if (clock.used(r.time[i]))
-      used.push_back(r.pressure[i]);
-  r.dominant_frequency = dominant_frequency(used, interval);
-  return r;
+  analysis::CycleStatistics stats = analysis::cycle_statistics(series, r.clock, {r.open, r.closed},
+                                                               phase_bins, r.sample_interval);
+  PadResult p;
+  p.name = std::move(series.name);
+  p.time = std::move(series.time);
+  p.pressure = std::move(series.value);
+  p.trace = std::move(stats.trace);
+  p.open_mean = stats.window_means[0];
+  p.closed_mean = stats.window_means[1];
+  p.dominant_frequency = stats.dominant_frequency;
+  return p;
 }
 
 } // namespace
 
-RigResults analyse_rig(const RigSimulation& sim, int phase_bins)
+RigResults analyse_rig(const RigRecording& recording, int phase_bins)
 {
-  const RigSettings& s = sim.settings();
-  const CycleClock clock = sim.clock();
-  const double interval = s.pads.sample_interval;
   RigResults out;
-  // Each sample is the mean over the interval that ends at its time stamp.
-  for (std::size_t k = 0; k < sim.pads().size(); ++k) {
-    const RigPad& pad = sim.pads()[k];
-    const dem::TimeSeries series = sim.pad_series(k);
-    std::vector<double> mid(series.time);
-    for (double& t : mid)
-      t -= 0.5 * interval;
-    out.pads.push_back(
-        analyse_pad(pad.name, mid, series.value, clock, s.measurement, interval, phase_bins));
-  }
+  for (const analysis::Series& pad : recording.pads)
+    out.pads.push_back(analyse_pad(analysis::at_interval_midpoints(pad, recording.sample_interval),
+                                   recording, phase_bins));
   // Both sides together, as the LIGGGHTS reference and the paper's single curves.
   const std::size_t n_per_side = out.pads.size() / 2;
   for (std::size_t k = 0; k < n_per_side; ++k) {
     const PadResult& left = out.pads[k];
     const PadResult& right = out.pads[k + n_per_side];
-    const std::size_t n = std::min(left.pressure.size(), right.pressure.size());
-    std::vector<double> t(left.time.begin(), left.time.begin() + n);
-    std::vector<double> both =
-        mean_of(std::vector<double>(left.pressure.begin(), left.pressure.begin() + n),
-                std::vector<double>(right.pressure.begin(), right.pressure.begin() + n));
     const std::string position = left.name.substr(left.name.find(' ') + 1);
-    out.pads.push_back(analyse_pad(position, t, both, clock, s.measurement, interval, phase_bins));
+    out.pads.push_back(
+        analyse_pad(analysis::mean_of({left.name, left.time, left.pressure},
+                                      {right.name, right.time, right.pressure}, position),
+                    recording, phase_bins));
   }
   out.cycles_used = out.pads.empty() ? 0 : out.pads.front().trace.cycles;
 
   ProfileResult& p = out.profile;
-  p.distance = sim.profile(Side::left)->bin_centres();
-  p.left_closed = sim.profile_pressure(Side::left, 0);
-  p.left_open = sim.profile_pressure(Side::left, 1);
-  p.right_closed = sim.profile_pressure(Side::right, 0);
-  p.right_open = sim.profile_pressure(Side::right, 1);
-  p.open = mean_of(p.left_open, p.right_open);
-  p.closed = mean_of(p.left_closed, p.right_closed);
-  const double L = s.geometry.loaded_side_length;
-  p.open_summary = summarise_profile(p.distance, p.open, L);
-  p.closed_summary = summarise_profile(p.distance, p.closed, L);
+  static_cast<SideProfiles&>(p) = recording.profiles; // the sides as recorded
+  p.open = analysis::mean_of(p.left_open, p.right_open);
+  p.closed = analysis::mean_of(p.left_closed, p.right_closed);
+  p.open_summary = analysis::summarise_profile(p.distance, p.open, recording.loaded_length);
+  p.closed_summary = analysis::summarise_profile(p.distance, p.closed, recording.loaded_length);
   return out;
 }
 

@@ -76,7 +76,7 @@ bool RigSimulation::fill()
   return finished;
 }
 
-CycleClock RigSimulation::clock() const
+analysis::CycleClock RigSimulation::clock() const
 {
   const double f = motion_->frequency();
   return {f, t_start_, s_.measurement.discarded_cycles / f};
@@ -85,7 +85,7 @@ CycleClock RigSimulation::clock() const
 void RigSimulation::add_sensors()
 {
   const RigGeometry& g = s_.geometry;
-  const CycleClock c = clock();
+  const analysis::CycleClock c = clock();
   for (Side side : both_sides) {
     const int wall = trough_wall_; // pads and profiles select their side by position
     for (const auto& [position, start] :

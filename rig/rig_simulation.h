@@ -2,11 +2,11 @@
 // The paper's rig as one DEM scene: the walls, the fill, the side motion and the sensors
 // (pressure pads and load profiles on both sides).  Materials are numbered by RigMaterial.
 
+#include "analysis/phase_average.h"
 #include "dem/sensors/load_profile.h"
 #include "dem/sensors/pressure_pad.h"
 #include "dem/system/dem_system.h"
 #include "dem/system/run_control.h"
-#include "rig/phase_average.h"
 #include "rig/rig_fill.h"
 #include "rig/rig_geometry.h"
 #include "rig/side_motion.h"
@@ -101,7 +101,7 @@ public:
   const std::vector<RigPad>& pads() const { return pads_; }
   const dem::LoadProfile* profile(Side s) const { return profiles_[static_cast<int>(s)]; }
   // The cycle phase of the oscillation, with the discarded cycles.
-  CycleClock clock() const;
+  analysis::CycleClock clock() const;
   const SideAngle& motion() const { return *motion_; }
   dem::DemSystem& dem() { return dem_; }
   double oscillation_start() const { return t_start_; }

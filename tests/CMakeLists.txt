@@ -25,6 +25,7 @@ function(beltsim_test name)
 endfunction()
 
 add_subdirectory(theory)
+add_subdirectory(analysis)
 add_subdirectory(app)
 add_subdirectory(dem)
 add_subdirectory(fem)

@@ -1,1 +1,1 @@
-beltsim_plain_library(beltsim_theory SOURCES krause_hettler_wedge.cc)
+beltsim_plain_library(beltsim_theory SOURCES krause_hettler_wedge.cc wedge_pad_pressures.cc)

@@ -1,6 +1,7 @@
 // Krause–Hettler wedge against Coulomb's classical retaining-wall solution and
 // against the reference paper's Tables 1 and 3.
 #include "theory/krause_hettler_wedge.h"
+#include "theory/wedge_pad_pressures.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -178,4 +179,25 @@ TEST(KrauseHettlerWedge, RejectsGeometryWithoutWedge)
   EXPECT_NO_THROW(make(35, mag.phi_i, mag.phi_w, mag.lambda, 0.3)
                       .solve_closed_form(EarthPressureState::passive));
   EXPECT_THROW(make(35, 46, 26, 15, -1.0), std::invalid_argument);
+}
+
+TEST(WedgePadPressures, ReproducesTable3PressuresAsTheRigComparesThem)
+{
+  for (const auto& m : paper) {
+    SCOPED_TRACE(m.name);
+    const WedgePadPressures p =
+        wedge_pad_pressures({35 * deg, 0.13, 0.3},
+                            {m.phi_i * deg, m.phi_w * deg, m.lambda * deg, m.bulk_density}, 0.055);
+    expect_matches_table(p.active / 1e3, m.active_pressure_kPa, 0.1, "active pressure [kPa]");
+    expect_matches_table(p.passive / 1e3, m.passive_pressure_kPa, 0.1, "passive pressure [kPa]");
+    // The same numbers as the wedge and pad load computed step by step, to the bit.
+    const auto wedge = rig_wedge(m);
+    EXPECT_EQ(p.active, pad_normal_load(wedge.solve_closed_form(EarthPressureState::active).thrust,
+                                        m.phi_w * deg, 0.055, 0.13)
+                            .normal_pressure);
+    EXPECT_EQ(p.passive,
+              pad_normal_load(wedge.solve_closed_form(EarthPressureState::passive).thrust,
+                              m.phi_w * deg, 0.055, 0.13)
+                  .normal_pressure);
+  }
 }

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 struct Spectrum
 {
@@ -19,4 +19,4 @@ Spectrum amplitude_spectrum(const std::vector<double>& value, double dt);
 // Frequency of the largest amplitude above zero [Hz]; 0 for fewer than four samples.
 double dominant_frequency(const std::vector<double>& value, double dt);
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

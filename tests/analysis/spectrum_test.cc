@@ -1,11 +1,11 @@
-#include "rig/spectrum.h"
+#include "analysis/spectrum.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 namespace {
 
 TEST(Spectrum, FindsTheAmplitudeAndFrequencyOfASine)
@@ -33,4 +33,4 @@ TEST(Spectrum, DominantFrequencyNeedsSamples)
 }
 
 } // namespace
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

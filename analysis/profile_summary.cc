@@ -1,8 +1,8 @@
-#include "rig/profile_summary.h"
+#include "analysis/profile_summary.h"
 
 #include <stdexcept>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 ProfileSummary summarise_profile(const std::vector<double>& centres,
                                  const std::vector<double>& pressure, double loaded_length)
@@ -25,4 +25,4 @@ ProfileSummary summarise_profile(const std::vector<double>& centres,
   return s;
 }
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

@@ -1,11 +1,11 @@
-#include "rig/spectrum.h"
+#include "analysis/spectrum.h"
 
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <numeric>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 Spectrum amplitude_spectrum(const std::vector<double>& value, double dt)
 {
@@ -38,4 +38,4 @@ double dominant_frequency(const std::vector<double>& value, double dt)
   return s.frequency[best];
 }
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 struct ProfileSummary
 {
@@ -19,4 +19,4 @@ struct ProfileSummary
 ProfileSummary summarise_profile(const std::vector<double>& centres,
                                  const std::vector<double>& pressure, double loaded_length);
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

@@ -1,10 +1,10 @@
-#include "rig/phase_average.h"
+#include "analysis/phase_average.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 namespace {
 
 TEST(PhaseAverage, RecoversACyclicSignalAndItsCycleToCycleBand)
@@ -49,4 +49,4 @@ TEST(PhaseAverage, NoUsedSamplesGivesNaN)
 }
 
 } // namespace
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

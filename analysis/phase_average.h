@@ -5,7 +5,7 @@
 
 #include <vector>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 // Which samples count: phase φ = frac(f (t - t_start)); samples before t_start + discard are
 // dropped (the first cycle, while the fill adjusts to the motion).
@@ -40,4 +40,4 @@ bool in_phase_window(double phase, double centre, double half_width);
 double phase_window_mean(const std::vector<double>& t, const std::vector<double>& value,
                          const CycleClock& clock, double centre, double half_width);
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

@@ -1,8 +1,8 @@
-#include "rig/profile_summary.h"
+#include "analysis/profile_summary.h"
 
 #include <gtest/gtest.h>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 namespace {
 
 TEST(ProfileSummary, ReadsMaximumMeanAndPeakWithinTheLoadedLength)
@@ -24,4 +24,4 @@ TEST(ProfileSummary, ReadsMaximumMeanAndPeakWithinTheLoadedLength)
 }
 
 } // namespace
-} // namespace beltsim::rig
+} // namespace beltsim::analysis

@@ -1,11 +1,11 @@
-#include "rig/phase_average.h"
+#include "analysis/phase_average.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 double CycleClock::phase(double t) const
 {
@@ -76,4 +76,4 @@ double phase_window_mean(const std::vector<double>& t, const std::vector<double>
   return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis
