@@ -1,7 +1,7 @@
 #pragma once
-// Cycle-phase statistics of a sampled signal of an oscillation: the pad traces averaged over
-// cycles (the paper's Figs 7-9 show single cycles repeating), and means over a phase window
-// such as the rig's open or closed state.
+// Cycle-phase statistics of a sampled signal of an oscillation: the signal averaged over cycles
+// (as the rig's pad traces, whose single cycles repeat in the paper's Figs 7-9), and means over a
+// phase window such as the rig's open or closed state.
 
 #include <vector>
 

@@ -32,10 +32,9 @@ RigResults analyse_rig(const RigRecording& recording, int phase_bins)
     const PadResult& left = out.pads[k];
     const PadResult& right = out.pads[k + n_per_side];
     const std::string position = left.name.substr(left.name.find(' ') + 1);
-    out.pads.push_back(
-        analyse_pad(analysis::mean_of({left.name, left.time, left.pressure},
-                                      {right.name, right.time, right.pressure}, position),
-                    recording, phase_bins));
+    analysis::Series both = analysis::mean_of({left.name, left.time, left.pressure},
+                                              {right.name, right.time, right.pressure}, position);
+    out.pads.push_back(analyse_pad(std::move(both), recording, phase_bins));
   }
   out.cycles_used = out.pads.empty() ? 0 : out.pads.front().trace.cycles;
 
