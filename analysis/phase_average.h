@@ -1,11 +1,11 @@
 #pragma once
-// Cycle-phase statistics of a sampled signal of an oscillation: the pad traces averaged over
-// cycles (the paper's Figs 7-9 show single cycles repeating), and means over a phase window
-// such as the rig's open or closed state.
+// Cycle-phase statistics of a sampled signal of an oscillation: the signal averaged over cycles
+// (as the rig's pad traces, whose single cycles repeat in the paper's Figs 7-9), and means over a
+// phase window such as the rig's open or closed state.
 
 #include <vector>
 
-namespace beltsim::rig {
+namespace beltsim::analysis {
 
 // Which samples count: phase φ = frac(f (t - t_start)); samples before t_start + discard are
 // dropped (the first cycle, while the fill adjusts to the motion).
@@ -40,4 +40,4 @@ bool in_phase_window(double phase, double centre, double half_width);
 double phase_window_mean(const std::vector<double>& t, const std::vector<double>& value,
                          const CycleClock& clock, double centre, double half_width);
 
-} // namespace beltsim::rig
+} // namespace beltsim::analysis
