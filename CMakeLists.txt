@@ -27,6 +27,7 @@ include(cmake/BeltsimTargets.cmake)
 
 add_subdirectory(theory)
 add_subdirectory(output)
+add_subdirectory(recordings)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)
