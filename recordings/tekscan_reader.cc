@@ -123,15 +123,16 @@ PadRecording Parser::parse(const std::string& pad)
   SensorInfo& s = r.sensor.emplace();
   s.rows = static_cast<std::size_t>(integer("ROWS", 1, max_rows_or_cols));
   s.cols = static_cast<std::size_t>(integer("COLS", 1, max_rows_or_cols));
-  const auto optional = [&](const std::string& key, auto read) -> std::optional<double> {
+  const auto if_present = [&](const std::string& key, auto read) -> std::optional<double> {
     if (!header_.contains(key))
       return std::nullopt;
     return read(key);
   };
-  s.row_spacing = optional("ROW_SPACING", [&](auto& k) { return quantity(k, length_to_m); });
-  s.col_spacing = optional("COL_SPACING", [&](auto& k) { return quantity(k, length_to_m); });
-  s.sensel_area = optional("SENSEL_AREA", [&](auto& k) { return quantity(k, area_to_m2); });
-  s.noise_threshold = optional("NOISE_THRESHOLD", [&](auto& k) { return number(required(k), k); });
+  s.row_spacing = if_present("ROW_SPACING", [&](auto& k) { return quantity(k, length_to_m); });
+  s.col_spacing = if_present("COL_SPACING", [&](auto& k) { return quantity(k, length_to_m); });
+  s.sensel_area = if_present("SENSEL_AREA", [&](auto& k) { return quantity(k, area_to_m2); });
+  s.noise_threshold =
+      if_present("NOISE_THRESHOLD", [&](auto& k) { return number(required(k), k); });
 
   const HeaderValue& units = required("UNITS");
   double to_Pa = 0.0;
@@ -142,7 +143,7 @@ PadRecording Parser::parse(const std::string& pad)
   }
   // The saturation pressure is a bare number in the pressure unit of the data.
   s.saturation_pressure =
-      optional("SATURATION_PRESSURE", [&](auto& k) { return to_Pa * number(required(k), k); });
+      if_present("SATURATION_PRESSURE", [&](auto& k) { return to_Pa * number(required(k), k); });
   const double dt = number(required("SECONDS_PER_FRAME"), "SECONDS_PER_FRAME");
   if (!(dt > 0.0))
     fail(required("SECONDS_PER_FRAME").line, "expected SECONDS_PER_FRAME > 0");

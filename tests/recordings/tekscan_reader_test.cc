@@ -12,35 +12,35 @@ namespace {
 const std::string data_dir = BELTSIM_SOURCE_DIR "/tests/recordings/data/";
 
 // A 2 × 3 pad, two frames; line numbers in the comments.
-std::string small_file(const std::string& units = "kPa")
-{
-  return "DATA_TYPE MOVIE\n"              // 1
-         "ROWS 2\n"                       // 2
-         "COLS 3\n"                       // 3
-         "ROW_SPACING 1.27 millimeters\n" // 4
-         "COL_SPACING 0.127 cm\n"         // 5
-         "SENSEL_AREA 1.6129 mm2\n"       // 6
-         "SECONDS_PER_FRAME 0.01\n"       // 7
-         "UNITS " +
-         units +
-         "\n"              // 8
-         "ASCII_DATA @@\n" // 9
-         "\n"              // 10
-         "Frame 1\n"       // 11
-         "1,2,3\n"         // 12
-         "4,B,6\n"         // 13
-         "\n"              // 14
-         "Frame 2,\n"      // 15
-         "1,1,1,\n"        // 16
-         "1,1,1\n"         // 17
-         "@@\n";           // 18
-}
+const std::string small_text = "DATA_TYPE MOVIE\n"              // 1
+                               "ROWS 2\n"                       // 2
+                               "COLS 3\n"                       // 3
+                               "ROW_SPACING 1.27 millimeters\n" // 4
+                               "COL_SPACING 0.127 cm\n"         // 5
+                               "SENSEL_AREA 1.6129 mm2\n"       // 6
+                               "SECONDS_PER_FRAME 0.01\n"       // 7
+                               "UNITS kPa\n"                    // 8
+                               "ASCII_DATA @@\n"                // 9
+                               "\n"                             // 10
+                               "Frame 1\n"                      // 11
+                               "1,2,3\n"                        // 12
+                               "4,B,6\n"                        // 13
+                               "\n"                             // 14
+                               "Frame 2,\n"                     // 15
+                               "1,1,1,\n"                       // 16
+                               "1,1,1\n"                        // 17
+                               "@@\n";                          // 18
 
 std::string replace(std::string text, const std::string& from, const std::string& to)
 {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return text.replace(at, from.size(), to);
+}
+
+std::string small_file(const std::string& units = "kPa")
+{
+  return replace(small_text, "UNITS kPa", "UNITS " + units);
 }
 
 std::string error_of(const std::string& text)
