@@ -68,9 +68,10 @@ std::vector<PadRecording> parse_csv_recording(std::string_view text, const std::
     try {
       return to_si(col.unit);
     } catch (const UnknownUnit& e) {
-      fail_header("expected a known unit in column " + std::to_string(c + 1) + ": " + e.what());
+      throw RecordingError(source, header_line,
+                           "expected a known unit in column " + std::to_string(c + 1) + ": " +
+                               e.what());
     }
-    return 0.0; // not reached: fail_header throws
   };
 
   if (const Column time = split_header(header[0]); !is_time(time.name))
