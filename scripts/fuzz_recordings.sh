@@ -33,5 +33,5 @@ for parser in "${parsers[@]}"; do
   rm -rf "$merged" && mkdir -p "$merged"
   nice -n 10 "$fuzzer" -merge=1 "$merged" "$corpus" "$found"
   rm -f "$corpus"/* && cp "$merged"/* "$corpus"/
-  echo "fuzz_recordings: $parser corpus $(ls "$corpus" | wc -l) files, $(du -sh "$corpus" | cut -f1)"
+  echo "fuzz_recordings: $parser corpus $(ls "$corpus" | wc -l) files, $(cat "$corpus"/* | wc -c) bytes"
 done
