@@ -72,11 +72,19 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
              pads_.length);
   rig_.settings.fill.seed = dem_.seed;
+  dem_.check_time_step(materials(),
+                       dem::make_size_distribution(material_.size_distribution)->min_diameter());
   try {
     kh_ = kh_pressures(material_.bulk_density);
   } catch (const std::invalid_argument& error) {
     throw InputError("trough/material: " + std::string(error.what()));
   }
+}
+
+dem::MaterialTable RigCommand::materials() const
+{
+  return rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
+                                 material_.belt_pair(), material_.end_wall_pair());
 }
 
 theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
@@ -104,10 +112,7 @@ void RigCommand::simulate(const RunContext& context)
 {
   threads_ = dem_.apply_threads();
   sizes_ = dem::make_size_distribution(material_.size_distribution);
-  const dem::MaterialTable materials =
-      rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
-                              material_.belt_pair(), material_.end_wall_pair());
-  sim_ = std::make_unique<rig::RigSimulation>(rig_.settings, dem_.settings, materials, *sizes_,
+  sim_ = std::make_unique<rig::RigSimulation>(rig_.settings, dem_.settings, materials(), *sizes_,
                                               rig_.make_motion(), &std::cerr);
   rig::RigSimulation& sim = *sim_;
   if (snapshots_.snapshot_interval > 0.0)
@@ -132,7 +137,6 @@ void RigCommand::simulate(const RunContext& context)
     std::cerr << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
               << " s, cycle " << sim.cycles_run() << "\n";
   }
-  std::cerr << "rig: " << sim.dem().check_time_step().message << "\n";
   const rig::FillReport& fill = sim.fill_report();
   std::cerr << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
             << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass

@@ -46,6 +46,8 @@ private:
   void report(const Summary& summary) const; // the table on stdout
   void write(const RunContext& context, const Summary& summary) const; // CSV, HDF5, JSON, plots
 
+  // The rig's material table (rig::rig_material_table).
+  dem::MaterialTable materials() const;
   // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
   theory::WedgePadPressures kh_pressures(double bulk_density) const;
 

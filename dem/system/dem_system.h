@@ -55,8 +55,6 @@ public:
   void step();
   // n steps, silently.
   void run(long n);
-  // Whether the initial forces have been computed (the first step() does it).
-  bool prepared() const { return prepared_; }
 
   double time() const { return time_; }
   long step_count() const { return steps_; }

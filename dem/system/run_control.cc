@@ -27,7 +27,7 @@ double RunControl::elapsed_seconds() const
 
 bool RunControl::advance(long steps)
 {
-  if (out_ && !dem_.prepared())
+  if (out_ && done_ == 0)
     *out_ << label_ << ": " << dem_.check_time_step().message << std::endl;
   advance_end_ = done_ + steps;
   for (long k = 0; k < steps; ++k) {

@@ -174,8 +174,9 @@ TEST(Cli, CheckRefusesATimeStepAboveTheStableLimit)
 {
   // 1 ms is far above 20 % of the Rayleigh time of 10 mm spheres (about 0.2 ms): without the
   // check here the run would start, write its folder and fail at its first step.
-  for (const auto& [command, file] : {std::pair{"calibrate", "calibrate_river_sand.prm"},
-                                      std::pair{"shear", "shear_gravel.prm"}}) {
+  for (const auto& [command, file] :
+       {std::pair{"rig", "rig_default.prm"}, std::pair{"calibrate", "calibrate_river_sand.prm"},
+        std::pair{"shear", "shear_gravel.prm"}}) {
     const auto r = run_beltsim(std::string(command) + " " + cases + file +
                                " --set \"dem/time step=1e-3\" --check");
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
