@@ -25,6 +25,7 @@ find_package(GTest REQUIRED)
 
 include(cmake/BeltsimTargets.cmake)
 
+add_subdirectory(trough)
 add_subdirectory(theory)
 add_subdirectory(output)
 add_subdirectory(dem)

@@ -22,12 +22,14 @@ constexpr unsigned int profile_points = 121;
 
 void BeltCommand::declare_parameters(dealii::ParameterHandler& prm) const
 {
+  TroughParameters::declare(prm);
   BeltParameters::declare(prm);
 }
 
 void BeltCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
-  belt_.parse(prm);
+  trough_.parse(prm);
+  belt_.parse(prm, trough_);
 }
 
 nlohmann::json BeltCommand::run(const RunContext& context)
@@ -58,8 +60,8 @@ nlohmann::json BeltCommand::run(const RunContext& context)
                 "  DoFs                         %10zu\n"
                 "  assemble / factorise / solve %.3f / %.3f / %.3f s (%u factorisations)\n"
                 "  roll contacts in force       %10zu\n",
-                belt_.span.idlers.spacing, belt_.span.operation.tension, span.effective_tension(),
-                belt_.span.trough.trough_angle * degrees_per_radian, load.c_str(), -applied.z(),
+                belt_.span.trough.length, belt_.span.operation.tension, span.effective_tension(),
+                belt_.span.trough.wing_angle * degrees_per_radian, load.c_str(), -applied.z(),
                 midspan_sag * 1e3, max_rotation, span.n_dofs(), timings.assemble_s,
                 timings.factorize_s, timings.solve_s, timings.factorizations,
                 span.n_active_contacts());

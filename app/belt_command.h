@@ -4,6 +4,7 @@
 
 #include "app/command.h"
 #include "app/parameters/belt_parameters.h"
+#include "app/parameters/trough_parameters.h"
 
 namespace beltsim::app {
 
@@ -20,6 +21,7 @@ public:
   nlohmann::json run(const RunContext& context) override;
 
 private:
+  TroughParameters trough_{};
   BeltParameters belt_{};
 };
 

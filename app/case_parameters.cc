@@ -39,6 +39,20 @@ std::string join(const std::vector<std::string>& parts, const std::string& key)
   return path + key;
 }
 
+// Parameters that were renamed or removed, with what replaces them: an old case file or --set
+// then fails with the new name instead of a bare "unknown parameter".
+const std::map<std::string, std::string> renamed_parameters = {
+    {"belt/centre width", "was renamed 'trough/centre width'"},
+    {"belt/wing width", "was renamed 'trough/wing length'"},
+    {"belt/trough angle", "was renamed 'trough/wing angle'"},
+    {"rig/base width", "was renamed 'trough/centre width'"},
+    {"rig/side length", "was renamed 'trough/wing length'"},
+    {"material/surcharge angle", "was renamed 'trough/surcharge angle'"},
+    {"trough/half width",
+     "was removed: the wedge's half width is half the belt width, 'trough/centre width' / 2 + "
+     "'trough/wing length'"},
+};
+
 // Flattens the JSON listing of the declarations into "a/b/key" entries.
 template <typename Visit>
 void for_each_entry(const nlohmann::json& tree, const std::string& prefix, Visit&& visit)
@@ -134,9 +148,12 @@ void CaseParameters::validate(const std::string& where, const std::string& path,
                               const std::string& value) const
 {
   const auto entry = entries_.find(path);
-  if (entry == entries_.end())
+  if (entry == entries_.end()) {
+    if (const auto old = renamed_parameters.find(path); old != renamed_parameters.end())
+      throw InputError(where + ": parameter '" + path + "' " + old->second);
     throw InputError(where + ": unknown parameter '" + path +
                      "' (beltsim <command> --help lists them)");
+  }
   const auto& info = entry->second;
   if (!dealii::Patterns::pattern_factory(info.pattern)->match(value)) {
     const std::string unit = info.documentation.substr(0, info.documentation.find(']') + 1);

@@ -49,8 +49,7 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   pads_.parse(prm);
   dem_.parse(prm);
   snapshots_.parse(prm);
-  rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
-             pads_.length);
+  rig_.parse(prm, trough_, pads_.length);
   rig_.settings.fill.seed = dem_.seed;
   try {
     std::tie(kh_active_pressure_, kh_passive_pressure_) = kh_pressures(material_.bulk_density);
@@ -64,9 +63,7 @@ std::pair<double, double> RigCommand::kh_pressures(double bulk_density) const
   // The wedge of the same material on the same side, as `beltsim theory` computes it.
   using namespace theory;
   const KrauseHettlerWedge wedge(
-      {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
-      {material_.internal_friction_angle, material_.wall_friction_angle, material_.surcharge_angle,
-       bulk_density});
+      trough_, {material_.internal_friction_angle, material_.wall_friction_angle, bulk_density});
   const auto pressure = [&](EarthPressureState state) {
     return pad_normal_load(wedge.solve_closed_form(state).thrust, material_.wall_friction_angle,
                            pads_.length, trough_.loaded_wing_length)

@@ -34,9 +34,8 @@ void TheoryCommand::parse_parameters(dealii::ParameterHandler& prm)
   pads_.parse(prm);
   using namespace theory;
   try {
-    wedge_.emplace(WingGeometry{trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
-                   WedgeMaterial{material_.internal_friction_angle, material_.wall_friction_angle,
-                                 material_.surcharge_angle, material_.bulk_density});
+    wedge_.emplace(trough_, WedgeMaterial{material_.internal_friction_angle,
+                                          material_.wall_friction_angle, material_.bulk_density});
     active_ = wedge_->solve_closed_form(EarthPressureState::active);
     passive_ = wedge_->solve_closed_form(EarthPressureState::passive);
   } catch (const std::invalid_argument& error) {

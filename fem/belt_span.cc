@@ -83,7 +83,7 @@ BeltSpan::Impl::Impl(const BeltSpanParameters& parameters)
 // cell layout gives the parametric point location used by every sampler.
 void BeltSpan::Impl::make_grid()
 {
-  const double a = prm.idlers.spacing, c = section.fold_s(), e = section.edge_s();
+  const double a = prm.trough.length, c = section.fold_s(), e = section.edge_s();
   const double h = prm.material.thickness;
   const FeMesh& m = prm.mesh;
   append_uniform(x_grid, 0, a, m.n_along);
@@ -176,8 +176,8 @@ void BeltSpan::Impl::find_supports()
     for (unsigned int i = 0; i < dofs.size(); ++i) {
       const auto [component, base] = fe.system_to_component_index(i);
       const Point<3>& p = points[dofs[i]];
-      const double tol = 1e-9 * prm.idlers.spacing;
-      const bool at_0 = std::abs(p[0]) < tol, at_a = std::abs(p[0] - prm.idlers.spacing) < tol;
+      const double tol = 1e-9 * prm.trough.length;
+      const bool at_0 = std::abs(p[0]) < tol, at_a = std::abs(p[0] - prm.trough.length) < tol;
       if (component != 0 || !(at_0 || at_a))
         continue;
       NodeDofs node;
@@ -427,7 +427,7 @@ FieldSampler BeltSpan::Impl::make_sampler(const std::vector<Eigen::Vector3d>& pa
 // triangles per grid quad.
 void BeltSpan::Impl::make_surface()
 {
-  const double spacing = prm.surface.spacing, a = prm.idlers.spacing;
+  const double spacing = prm.surface.spacing, a = prm.trough.length;
   const auto steps = [spacing](double length) {
     return std::max(1u, static_cast<unsigned int>(std::ceil(length / spacing - 1e-9)));
   };
@@ -547,7 +547,7 @@ Eigen::Vector3d BeltSpan::displacement_at(const Eigen::Vector3d& point) const
 // trough opens when the chord's angle to the horizontal drops.
 BeltProfiles BeltSpan::profiles(unsigned int n_points) const
 {
-  const double a = impl_->prm.idlers.spacing;
+  const double a = impl_->prm.trough.length;
   const double c = impl_->section.fold_s(), e = impl_->section.edge_s();
   std::vector<Eigen::Vector3d> points;
   BeltProfiles out;

@@ -47,7 +47,8 @@ struct SpanLoad
 
 struct BeltSpanParameters
 {
-  TroughShape trough;
+  // The span runs over one idler pitch a = trough.length, periodic from idler to idler.
+  TroughSection trough{.length = 1.2};
   BeltMaterial material;
   IdlerSet idlers;
   BeltOperation operation;

@@ -16,7 +16,7 @@ std::vector<RollLine> idler_roll_lines(const IdlerSet& idlers, const TroughCross
                    {idlers.centre_roll_length / 2, z_bottom},
                    section.normal(Panel::centre)});
   for (const Panel wing : {Panel::left_wing, Panel::right_wing}) {
-    const double side = wing == Panel::right_wing ? 1.0 : -1.0;
+    const double side = trough::side_sign(wing);
     const Eigen::Vector2d fold = section.point(side * section.fold_s(), -h);
     // Outward along the wing is +tangent on the right, -tangent on the left.
     const Eigen::Vector2d outward = side * section.tangent(wing);

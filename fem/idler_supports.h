@@ -14,7 +14,6 @@ namespace beltsim::fem {
 
 struct IdlerSet
 {
-  double spacing = 1.2;             // m, idler pitch a
   double centre_roll_length = 0.22; // m, contact length of the horizontal roll
   double wing_roll_length = 0.20;   // m, contact length of each inclined roll, from the fold
 };

@@ -5,13 +5,13 @@
 
 namespace beltsim::fem {
 
-TroughCrossSection::TroughCrossSection(const TroughShape& shape, double thickness)
+TroughCrossSection::TroughCrossSection(const TroughSection& shape, double thickness)
     : shape_(shape), thickness_(thickness)
 {
-  if (shape.centre_width <= 0 || shape.wing_width <= 0 || thickness <= 0)
+  if (shape.centre_width <= 0 || shape.wing_length <= 0 || thickness <= 0)
     throw std::invalid_argument("TroughCrossSection: widths and thickness must be positive");
-  if (shape.trough_angle < 0 || shape.trough_angle >= M_PI / 2)
-    throw std::invalid_argument("TroughCrossSection: trough angle must be in [0, 90) degrees");
+  if (shape.wing_angle < 0 || shape.wing_angle >= M_PI / 2)
+    throw std::invalid_argument("TroughCrossSection: wing angle must be in [0, 90) degrees");
 }
 
 Panel TroughCrossSection::panel(double s) const
@@ -28,16 +28,10 @@ Panel TroughCrossSection::panel(double s) const
 
 Eigen::Vector2d TroughCrossSection::tangent(Panel panel) const
 {
-  const double c = std::cos(shape_.trough_angle), s = std::sin(shape_.trough_angle);
-  switch (panel) {
-  case Panel::left_wing:
-    return {c, -s};
-  case Panel::centre:
+  if (panel == Panel::centre)
     return {1, 0};
-  case Panel::right_wing:
-    return {c, s};
-  }
-  throw std::logic_error("unknown panel");
+  // s grows towards +y: up the right wing, down the left one.
+  return trough::side_sign(panel) * TroughSection::up_wing(panel, shape_.wing_angle);
 }
 
 Eigen::Vector2d TroughCrossSection::normal(Panel panel) const

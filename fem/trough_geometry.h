@@ -1,28 +1,16 @@
-// Cross-section of the troughed belt in its reference (idler) shape: a centre
-// panel and two wing panels, parametrised by arc length across the belt.
+// Cross-section of the troughed belt in its reference (idler) shape: the
+// trough::TroughSection with the belt's thickness, parametrised by arc length
+// across the belt.
 #pragma once
+
+#include "trough/trough_section.h"
 
 #include <Eigen/Core>
 
 namespace beltsim::fem {
 
-// Defaults are rig mode of the reference paper: a 600 mm belt on a 35 degree
-// three-roll idler, centre 0.22 m and wings 0.19 m.
-struct TroughShape
-{
-  double centre_width = 0.22;               // m, mid-surface
-  double wing_width = 0.19;                 // m, mid-surface
-  double trough_angle = 0.6108652381980153; // rad (35 degrees); 0 gives a flat belt
-
-  double belt_width() const { return centre_width + 2 * wing_width; }
-};
-
-enum class Panel
-{
-  left_wing,
-  centre,
-  right_wing
-};
+using trough::Panel;
+using trough::TroughSection;
 
 // Maps (s, t) to (y, z): s in [-B/2, B/2] is the mid-surface arc length from the
 // belt centre line (y > 0 for s > 0), t in [-h/2, h/2] the offset along the
@@ -32,7 +20,7 @@ enum class Panel
 class TroughCrossSection
 {
 public:
-  TroughCrossSection(const TroughShape& shape, double thickness);
+  TroughCrossSection(const TroughSection& shape, double thickness);
 
   Eigen::Vector2d point(double s, double t) const;
   Eigen::Vector2d tangent(Panel panel) const; // d(point)/ds on the mid-surface
@@ -42,13 +30,13 @@ public:
   double fold_s() const { return shape_.centre_width / 2; }
   double edge_s() const { return shape_.belt_width() / 2; }
   double thickness() const { return thickness_; }
-  const TroughShape& shape() const { return shape_; }
+  const TroughSection& shape() const { return shape_; }
 
   // Length across the top face (t = +h/2); shorter than B by the mitres.
   double top_width() const;
 
 private:
-  TroughShape shape_;
+  TroughSection shape_;
   double thickness_;
 };
 

@@ -9,4 +9,4 @@ beltsim_plain_library(beltsim_rig SOURCES
   side_motion.cc
   spectrum.cc
 )
-target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory)
+target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory beltsim_trough)

@@ -20,15 +20,15 @@ void require(bool ok, const std::string& message)
 
 void RigGeometry::validate() const
 {
-  require(base_width > 0.0, "rig/base width must be positive");
-  require(side_length > 0.0, "rig/side length must be positive");
+  require(base_width > 0.0, "trough/centre width must be positive");
+  require(side_length > 0.0, "trough/wing length must be positive");
   require(mean_side_angle > 0.0 && mean_side_angle < 0.5 * std::numbers::pi,
           "trough/wing angle (the mean side angle) must lie in (0, 90) deg");
   require(length > 0.0, "rig/length must be positive");
   require(loaded_side_length > 0.0 && loaded_side_length <= side_length,
-          "trough/loaded wing length must lie in (0, rig/side length]");
+          "trough/loaded wing length must lie in (0, trough/wing length]");
   require(surcharge_angle >= 0.0 && surcharge_angle < mean_side_angle,
-          "material/surcharge angle must be below trough/wing angle so the surface stays on "
+          "trough/surcharge angle must be below trough/wing angle so the surface stays on "
           "the sides");
 }
 

@@ -1,1 +1,2 @@
 beltsim_plain_library(beltsim_theory SOURCES krause_hettler_wedge.cc)
+target_link_libraries(beltsim_theory PUBLIC beltsim_trough)

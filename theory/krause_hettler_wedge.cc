@@ -22,20 +22,20 @@ double friction_sign(EarthPressureState state)
   return state == EarthPressureState::active ? 1.0 : -1.0;
 }
 
-std::string describe(const WedgeMaterial& m, const WingGeometry& g)
+std::string describe(const WedgeMaterial& m, const trough::TroughSection& g)
 {
   std::ostringstream s;
   s << "wing angle " << degrees(g.wing_angle) << " deg, internal friction angle "
     << degrees(m.internal_friction_angle) << " deg, wall friction angle "
-    << degrees(m.wall_friction_angle) << " deg, surcharge angle " << degrees(m.surcharge_angle)
+    << degrees(m.wall_friction_angle) << " deg, surcharge angle " << degrees(g.surcharge_angle)
     << " deg";
   return s.str();
 }
 
 } // namespace
 
-KrauseHettlerWedge::KrauseHettlerWedge(const WingGeometry& geometry, const WedgeMaterial& material,
-                                       double gravity)
+KrauseHettlerWedge::KrauseHettlerWedge(const trough::TroughSection& geometry,
+                                       const WedgeMaterial& material, double gravity)
     : geometry_(geometry), material_(material), gravity_(gravity)
 {
   // β = 90° is a vertical retaining wall: Coulomb's classical case.
@@ -45,9 +45,9 @@ KrauseHettlerWedge::KrauseHettlerWedge(const WingGeometry& geometry, const Wedge
     throw std::invalid_argument("internal friction angle must lie in (0, 90) deg");
   if (!(material.wall_friction_angle >= 0.0 && material.wall_friction_angle < pi / 2))
     throw std::invalid_argument("wall friction angle must lie in [0, 90) deg");
-  if (material.surcharge_angle < 0.0 || material.surcharge_angle >= pi / 2)
+  if (geometry.surcharge_angle < 0.0 || geometry.surcharge_angle >= pi / 2)
     throw std::invalid_argument("surcharge angle must lie in [0, 90) deg");
-  if (!(geometry.loaded_wing_length > 0.0) || !(geometry.half_width > 0.0))
+  if (!(geometry.loaded_wing_length > 0.0) || !(geometry.half_width() > 0.0))
     throw std::invalid_argument("loaded wing length and half width must be positive");
   if (!(material.bulk_density > 0.0) || !(gravity > 0.0))
     throw std::invalid_argument("bulk density and gravity must be positive");
@@ -63,7 +63,7 @@ KrauseHettlerWedge::KrauseHettlerWedge(const WingGeometry& geometry, const Wedge
 double KrauseHettlerWedge::trial_thrust(EarthPressureState state, double theta) const
 {
   const double s = friction_sign(state);
-  const double beta = geometry_.wing_angle, lambda = material_.surcharge_angle;
+  const double beta = geometry_.wing_angle, lambda = geometry_.surcharge_angle;
   const double phi_i = s * material_.internal_friction_angle;
   const double phi_w = s * material_.wall_friction_angle;
   const double L = geometry_.loaded_wing_length;
@@ -74,7 +74,7 @@ double KrauseHettlerWedge::trial_thrust(EarthPressureState state, double theta) 
 
 SlipAngleRange KrauseHettlerWedge::admissible_slip_angles(EarthPressureState state) const
 {
-  const double beta = geometry_.wing_angle, lambda = material_.surcharge_angle;
+  const double beta = geometry_.wing_angle, lambda = geometry_.surcharge_angle;
   const double phi_i = material_.internal_friction_angle, phi_w = material_.wall_friction_angle;
   if (state == EarthPressureState::active) {
     if (lambda >= phi_i)
@@ -107,7 +107,7 @@ WedgeSolution KrauseHettlerWedge::solve_closed_form(EarthPressureState state) co
 {
   const SlipAngleRange range = admissible_slip_angles(state);
   const double s = friction_sign(state);
-  const double beta = geometry_.wing_angle, lambda = material_.surcharge_angle;
+  const double beta = geometry_.wing_angle, lambda = geometry_.surcharge_angle;
   const double phi_i = s * material_.internal_friction_angle;
   const double phi_w = s * material_.wall_friction_angle;
 
@@ -195,16 +195,16 @@ WedgeSolution KrauseHettlerWedge::solve_numerically(EarthPressureState state) co
 
 WedgeSolution KrauseHettlerWedge::make_solution(EarthPressureState state, double theta) const
 {
-  const double beta = geometry_.wing_angle, lambda = material_.surcharge_angle;
+  const double beta = geometry_.wing_angle, lambda = geometry_.surcharge_angle;
   const double L = geometry_.loaded_wing_length;
   const double slip_length = L * std::sin(beta + lambda) / std::sin(theta - lambda);
   const double reach = slip_length * std::cos(theta);
-  if (reach > geometry_.half_width) {
+  if (reach > geometry_.half_width()) {
     std::ostringstream s;
     s << "no " << to_string(state)
       << " wedge on the belt: the critical slip plane (theta = " << degrees(theta)
       << " deg) meets the free surface " << reach
-      << " m from the idler junction, beyond the half width of " << geometry_.half_width << " m";
+      << " m from the idler junction, beyond the half width of " << geometry_.half_width() << " m";
     throw NoWedgeError(s.str());
   }
   const double weight =

@@ -6,26 +6,20 @@
 // on the wing.  Active: thrust maximised over the slip angle; passive: thrust
 // minimised with both friction directions reversed.  See docs/theory.md.
 
+#include "trough/trough_section.h"
+
 #include <stdexcept>
 #include <string>
 
 namespace beltsim::theory {
 
-/// Cross-section of one wing.  Angles in radians, lengths in metres.
-struct WingGeometry
-{
-  double wing_angle;         ///< β: inclination of the wing to the horizontal
-  double loaded_wing_length; ///< L: wetted length of the wing from the junction
-  double half_width;         ///< the slip plane must meet the free surface within
-                             ///< this horizontal distance of the junction
-};
-
-/// Bulk solid.  Angles in radians, density in kg/m³.
+/// Bulk solid.  Angles in radians, density in kg/m³.  The wing (β, L) and the free surface (λ)
+/// come from the trough::TroughSection; the slip plane must meet the free surface within its
+/// half_width() of the junction.
 struct WedgeMaterial
 {
   double internal_friction_angle; ///< φ_i
   double wall_friction_angle;     ///< φ_w (bulk solid on belt)
-  double surcharge_angle;         ///< λ
   double bulk_density;            ///< ρ_b
 };
 
@@ -62,7 +56,7 @@ struct SlipAngleRange
 class KrauseHettlerWedge
 {
 public:
-  KrauseHettlerWedge(const WingGeometry& geometry, const WedgeMaterial& material,
+  KrauseHettlerWedge(const trough::TroughSection& section, const WedgeMaterial& material,
                      double gravity = 9.81);
 
   /// Thrust on the wing of the trial wedge with slip angle θ [N/m].
@@ -81,7 +75,7 @@ public:
 private:
   WedgeSolution make_solution(EarthPressureState state, double slip_angle) const;
 
-  WingGeometry geometry_;
+  trough::TroughSection geometry_;
   WedgeMaterial material_;
   double gravity_;
 };

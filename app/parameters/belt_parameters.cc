@@ -4,6 +4,7 @@
 #include "app/input_error.h"
 #include "app/parameters/belt_pressure_field.h"
 
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,8 +31,9 @@ void BeltParameters::declare(dealii::ParameterHandler& prm)
   const fem::BeltSpanParameters d;
 
   prm.enter_subsection("span");
-  declare_quantity(prm, "idler spacing", str(d.idlers.spacing), Double(0.1, 10), "m",
-                   "Idler pitch a; the span is periodic from idler to idler.");
+  declare_quantity(prm, "idler spacing", str(d.trough.length), Double(0.1, 10), "m",
+                   "Idler pitch a, the length of the trough the span covers; the span is periodic "
+                   "from idler to idler.");
   declare_quantity(prm, "centre roll length", str(d.idlers.centre_roll_length), Double(0, 10), "m",
                    "Contact length of the horizontal centre roll.");
   declare_quantity(prm, "wing roll length", str(d.idlers.wing_roll_length), Double(0, 10), "m",
@@ -41,12 +43,6 @@ void BeltParameters::declare(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 
   prm.enter_subsection("belt");
-  declare_quantity(prm, "centre width", str(d.trough.centre_width), Double(1e-3, 10), "m",
-                   "Width of the centre panel (mid-surface).");
-  declare_quantity(prm, "wing width", str(d.trough.wing_width), Double(1e-3, 10), "m",
-                   "Width of each wing panel (mid-surface).");
-  declare_quantity(prm, "trough angle", "35", Double(0, 89), "deg",
-                   "Inclination of the wing rolls; 0 gives a flat belt.");
   declare_quantity(prm, "thickness", str(d.material.thickness), Double(1e-4, 0.1), "m",
                    "Belt thickness (EP400/3: 9 mm).");
   declare_quantity(prm, "density", str(d.material.density), Double(0, 1e5), "kg/m^3",
@@ -93,11 +89,15 @@ void BeltParameters::declare(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 }
 
-void BeltParameters::parse(dealii::ParameterHandler& prm)
+void BeltParameters::parse(dealii::ParameterHandler& prm, const fem::TroughSection& trough)
 {
   fem::BeltSpanParameters& p = span;
+  p.trough = trough;
+  if (!(p.trough.wing_angle < 0.5 * std::numbers::pi))
+    throw InputError("trough/wing angle: " + str(p.trough.wing_angle * 180 / std::numbers::pi) +
+                     " deg, the belt allows [0, 90) deg");
   prm.enter_subsection("span");
-  p.idlers.spacing = prm.get_double("idler spacing");
+  p.trough.length = prm.get_double("idler spacing");
   p.idlers.centre_roll_length = prm.get_double("centre roll length");
   p.idlers.wing_roll_length = prm.get_double("wing roll length");
   p.contact = prm.get("roll contact") == "bilateral" ? fem::ContactModel::bilateral
@@ -105,9 +105,6 @@ void BeltParameters::parse(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 
   prm.enter_subsection("belt");
-  p.trough.centre_width = prm.get_double("centre width");
-  p.trough.wing_width = prm.get_double("wing width");
-  p.trough.trough_angle = get_angle(prm, "trough angle");
   p.material.thickness = prm.get_double("thickness");
   p.material.density = prm.get_double("density");
   p.material.longitudinal_modulus = prm.get_double("longitudinal modulus");
@@ -147,7 +144,7 @@ void BeltParameters::parse(dealii::ParameterHandler& prm)
     const double h = p.material.thickness;
     const double half_width =
         fem::TroughCrossSection(p.trough, h).point(p.trough.belt_width() / 2, h / 2).x();
-    check_pressure_field_covers(*pressure_field, p.idlers.spacing, half_width);
+    check_pressure_field_covers(*pressure_field, p.trough.length, half_width);
   }
   try {
     fem::orthotropic_stiffness(p.material);

@@ -1,6 +1,7 @@
 #pragma once
 // Subsections `span`, `belt`, `load` and `mesh`: one idler span of the FE belt
-// (fem/belt_span.h).  Parsed into the plain struct the fem core takes.
+// (fem/belt_span.h) over the `trough` cross-section.  Parsed into the plain
+// struct the fem core takes.
 
 #include "fem/belt_span.h"
 #include "fem/pressure_field.h"
@@ -20,7 +21,8 @@ struct BeltParameters
   std::optional<fem::PressureField> pressure_field;
 
   static void declare(dealii::ParameterHandler& prm);
-  void parse(dealii::ParameterHandler& prm);
+  /// Reads the span over `trough`, whose length becomes `span/idler spacing`.
+  void parse(dealii::ParameterHandler& prm, const fem::TroughSection& trough);
 };
 
 } // namespace beltsim::app

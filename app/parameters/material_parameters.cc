@@ -10,7 +10,7 @@ namespace beltsim::app {
 namespace {
 
 // "d1:F1, d2:F2, ..." with diameters in m and cumulative number fractions.
-void parse_size_table(const std::string &text, dem::SizeDistributionSettings &s)
+void parse_size_table(const std::string& text, dem::SizeDistributionSettings& s)
 {
   std::istringstream rows(text);
   std::string row;
@@ -38,7 +38,7 @@ void parse_size_table(const std::string &text, dem::SizeDistributionSettings &s)
 
 // Defaults: river sand of the reference paper (Tables 1 and 2), 5 mm spheres
 // with the contact constants of the LIGGGHTS cross-check (shared/bench).
-void MaterialParameters::declare(dealii::ParameterHandler &prm)
+void MaterialParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   prm.enter_subsection("material");
@@ -49,8 +49,6 @@ void MaterialParameters::declare(dealii::ParameterHandler &prm)
   declare_quantity(prm, "wall friction angle", "26", Double(0, 89), "deg",
                    "Friction angle between bulk solid and belt, phi_w. The DEM particle-belt "
                    "friction coefficient is tan(phi_w).");
-  declare_quantity(prm, "surcharge angle", "15", Double(0, 80), "deg",
-                   "Surcharge angle of the free surface, lambda.");
   declare_quantity(prm, "bulk density", "1590", Double(1, 25000), "kg/m^3",
                    "Bulk density of the material in the trough.");
   declare_quantity(prm, "solids density", "2590", Double(1, 25000), "kg/m^3",
@@ -65,8 +63,8 @@ void MaterialParameters::declare(dealii::ParameterHandler &prm)
                    "Smallest diameter of the uniform distribution.");
   declare_quantity(prm, "maximum diameter", "0.005", Double(1e-5, 1), "m",
                    "Largest diameter of the uniform distribution.");
-  declare_quantity(prm, "size table", "0.004:0.5, 0.006:1", dealii::Patterns::Anything(),
-                   "m : -", "Table of 'diameter:cumulative number fraction' pairs, ascending.");
+  declare_quantity(prm, "size table", "0.004:0.5, 0.006:1", dealii::Patterns::Anything(), "m : -",
+                   "Table of 'diameter:cumulative number fraction' pairs, ascending.");
   declare_quantity(prm, "youngs modulus", "5e7", Double(1e3, 1e12), "Pa",
                    "Young's modulus of the particles (a reduced DEM value).");
   declare_quantity(prm, "poisson ratio", "0.3", Double(0, 0.499), "-",
@@ -90,13 +88,12 @@ void MaterialParameters::declare(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void MaterialParameters::parse(dealii::ParameterHandler &prm)
+void MaterialParameters::parse(dealii::ParameterHandler& prm)
 {
   prm.enter_subsection("material");
   name = prm.get("name");
   internal_friction_angle = get_angle(prm, "internal friction angle");
   wall_friction_angle = get_angle(prm, "wall friction angle");
-  surcharge_angle = get_angle(prm, "surcharge angle");
   bulk_density = prm.get_double("bulk density");
   solids_density = prm.get_double("solids density");
 

@@ -1,23 +1,23 @@
 #pragma once
 // Subsection `material`: one bulk solid, as the wedge theory and the DEM see
-// it.  Every command that reads a material file declares the whole section,
-// so one file under cases/materials/ serves every command.
+// it (its surcharge angle describes the fill's cross-section: `trough`).  Every command that reads
+// a material file declares the whole section, so one file under cases/materials/ serves every
+// command.
 
 #include "dem/materials/material_table.h"
 #include "dem/particles/size_distribution.h"
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace beltsim::app {
 
-struct MaterialParameters {
+struct MaterialParameters
+{
   std::string name;
   // Bulk behaviour (wedge theory).
   double internal_friction_angle; ///< φ_i [rad]
   double wall_friction_angle;     ///< φ_w, bulk solid on belt [rad]
-  double surcharge_angle;         ///< λ [rad]
   double bulk_density;            ///< [kg/m³]
   // Particles (DEM).
   double solids_density; ///< particle density [kg/m³]
@@ -33,8 +33,8 @@ struct MaterialParameters {
   double repose_angle_min;        ///< calibration target range [rad]
   double repose_angle_max;
 
-  static void declare(dealii::ParameterHandler &prm);
-  void parse(dealii::ParameterHandler &prm);
+  static void declare(dealii::ParameterHandler& prm);
+  void parse(dealii::ParameterHandler& prm);
 
   /// The particles' solid; belt and end walls take their own elastic constants.
   dem::Material particle_material() const;

@@ -14,10 +14,6 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
   prm.enter_subsection("rig");
-  declare_quantity(prm, "base width", "0.22", Double(1e-3, 10), "m",
-                   "Width of the fixed horizontal base; the sides hinge at its edges.");
-  declare_quantity(prm, "side length", "0.19", Double(1e-3, 10), "m",
-                   "Length of each pivoting side from its hinge.");
   declare_quantity(prm, "length", "0.065", Double(1e-3, 10), "m",
                    "Distance between the end walls along the conveyor (the period if periodic).");
   prm.declare_entry("boundary", "end walls", dealii::Patterns::Selection("end walls|periodic"),
@@ -84,13 +80,16 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 }
 
-void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
-                          double loaded_side_length, double surcharge_angle, double pad_size)
+void RigParameters::parse(dealii::ParameterHandler& prm, const trough::TroughSection& trough,
+                          double pad_size)
 {
   rig::RigGeometry& g = settings.geometry;
+  g.base_width = trough.centre_width;
+  g.side_length = trough.wing_length;
+  g.mean_side_angle = drive.mean_angle = trough.wing_angle;
+  g.loaded_side_length = trough.loaded_wing_length;
+  g.surcharge_angle = trough.surcharge_angle;
   prm.enter_subsection("rig");
-  g.base_width = prm.get_double("base width");
-  g.side_length = prm.get_double("side length");
   g.length = prm.get_double("length");
   g.periodic = prm.get("boundary") == "periodic";
   drive.frequency = prm.get_double("frequency");
@@ -99,9 +98,6 @@ void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
   angle_table = prm.get("motion") == "table" ? prm.get("angle table") : "";
   const bool table = prm.get("motion") == "table";
   prm.leave_subsection();
-  g.mean_side_angle = drive.mean_angle = mean_side_angle;
-  g.loaded_side_length = loaded_side_length;
-  g.surcharge_angle = surcharge_angle;
 
   prm.enter_subsection("fill");
   settings.fill.method =
@@ -142,7 +138,7 @@ void RigParameters::parse(dealii::ParameterHandler& prm, double mean_side_angle,
   for (double start : {settings.pads.bottom_start, settings.pads.top_start})
     if (start + pad_size > g.side_length)
       throw InputError("measurement/bottom pad start, top pad start: a pad of pads/length " +
-                       std::to_string(pad_size) + " m must end within rig/side length");
+                       std::to_string(pad_size) + " m must end within trough/wing length");
   if (!(pad_size <= g.length))
     throw InputError("pads/length must not exceed rig/length");
   try {

@@ -86,17 +86,48 @@ TEST(Cli, BadValueInFileNamesFileLineAndParameter)
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
+// Issue 12: one `trough` subsection.  An old name fails with one message that names its new one.
+TEST(Cli, RenamedParameterInFileNamesFileLineAndNewName)
+{
+  const auto dir = fresh_directory("renamed_file");
+  {
+    std::ofstream prm(dir + "/old.prm");
+    prm << "subsection belt\n  set tension = 10000\n  set trough angle = 35\nend\n";
+  }
+  const auto run = run_beltsim("belt " + dir + "/old.prm --output " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("old.prm:3"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'belt/trough angle' was renamed 'trough/wing angle'"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(Cli, RenamedParameterInSetNamesTheArgumentAndNewName)
+{
+  const auto renamed = run_beltsim("rig --set \"rig/side length=0.2\" --check");
+  EXPECT_EQ(renamed.exit_code, 2);
+  EXPECT_NE(renamed.err.find("--set \"rig/side length=0.2\""), std::string::npos) << renamed.err;
+  EXPECT_NE(renamed.err.find("'rig/side length' was renamed 'trough/wing length'"),
+            std::string::npos)
+      << renamed.err;
+
+  const auto removed = run_beltsim("theory --set \"trough/half width=0.3\" --check");
+  EXPECT_EQ(removed.exit_code, 2);
+  EXPECT_NE(removed.err.find("'trough/half width' was removed"), std::string::npos) << removed.err;
+  EXPECT_NE(removed.err.find("trough/wing length"), std::string::npos) << removed.err;
+}
+
 TEST(Cli, GeometryWithoutWedgeIsBadInputNotNaN)
 {
   const auto passive = run_beltsim(
       "theory --set \"trough/wing angle=60\" --set \"material/internal friction angle=60\" "
-      "--set \"material/wall friction angle=40\" --set \"material/surcharge angle=30\"");
+      "--set \"material/wall friction angle=40\" --set \"trough/surcharge angle=30\"");
   EXPECT_EQ(passive.exit_code, 2);
   EXPECT_NE(passive.err.find("no passive wedge"), std::string::npos) << passive.err;
 
   const auto narrow = run_beltsim("theory " + cases +
                                   "theory_magnetite.prm --set "
-                                  "\"trough/half width=0.2\"");
+                                  "\"trough/centre width=0.02\"");
   EXPECT_EQ(narrow.exit_code, 2);
   EXPECT_NE(narrow.err.find("half width"), std::string::npos) << narrow.err;
   EXPECT_EQ(narrow.out.find("nan"), std::string::npos);

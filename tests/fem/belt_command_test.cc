@@ -36,8 +36,8 @@ TEST(BeltCommand, FlatBeltSagsLikeAStringThroughTheCli)
   const double a = 1.0, tension = 8000, line_load = 400, density = 1000, thickness = 0.01;
   const double q = line_load + density * 9.81 * thickness * 0.6;
   const std::string sets =
-      " --set 'span/idler spacing=1.0' --set 'belt/trough angle=0'"
-      " --set 'belt/centre width=0.2' --set 'belt/wing width=0.2'"
+      " --set 'span/idler spacing=1.0' --set 'trough/wing angle=0'"
+      " --set 'trough/centre width=0.2' --set 'trough/wing length=0.2'"
       " --set 'belt/thickness=0.01' --set 'belt/density=1000'"
       " --set 'belt/longitudinal modulus=0.5e6' --set 'belt/transverse modulus=50e6'"
       " --set 'belt/shear modulus=0.2e6' --set 'belt/poisson ratio=0.05'"
@@ -78,7 +78,7 @@ std::string write_uniform_field(const std::string& name, double a, double y_edge
   return file;
 }
 
-const std::string flat_belt = coarse + " --set 'belt/trough angle=0' --set 'load/wing pressure=0'";
+const std::string flat_belt = coarse + " --set 'trough/wing angle=0' --set 'load/wing pressure=0'";
 
 // On a flat belt a uniform pressure p on the top face (width B) is the line
 // load q = p B: the same total load, and the sag within 1 % (the field is

@@ -18,7 +18,7 @@ constexpr double g = 9.81;
 BeltSpanParameters flat_string_belt(double tension)
 {
   BeltSpanParameters p;
-  p.trough.trough_angle = 0;
+  p.trough.wing_angle = 0;
   p.material.longitudinal_modulus = 0.5e6;
   p.material.shear_modulus = 0.2e6;
   p.material.poisson_ratio = 0.05;
@@ -43,11 +43,11 @@ TEST_P(StringSag, MatchesCableFormulaWithinTwoPercent)
   const BeltSpanParameters p = flat_string_belt(GetParam());
   const BeltSpan span(p);
   const double q = p.load.line_load + line_weight(p);
-  const double expected = q * std::pow(p.idlers.spacing, 2) / (8 * GetParam());
-  const double sag = -span.midsurface_displacement(p.idlers.spacing / 2, 0).z();
+  const double expected = q * std::pow(p.trough.length, 2) / (8 * GetParam());
+  const double sag = -span.midsurface_displacement(p.trough.length / 2, 0).z();
   EXPECT_NEAR(sag, expected, 0.02 * expected) << "T = " << GetParam();
   // The cable formula holds across the width, too.
-  const double edge = -span.midsurface_displacement(p.idlers.spacing / 2, 0.29).z();
+  const double edge = -span.midsurface_displacement(p.trough.length / 2, 0.29).z();
   EXPECT_NEAR(edge, expected, 0.02 * expected);
 }
 
@@ -60,7 +60,9 @@ INSTANTIATE_TEST_SUITE_P(Tensions, StringSag, ::testing::Values(5e3, 10e3, 20e3)
 TEST(BeamBending, ClampedStripMatchesEulerBernoulliWithinTwoPercent)
 {
   BeltSpanParameters p;
-  p.trough = {0.06, 0.02, 0.0};
+  p.trough.centre_width = 0.06;
+  p.trough.wing_length = 0.02;
+  p.trough.wing_angle = 0.0;
   p.material.longitudinal_modulus = p.material.transverse_modulus = 450e6;
   p.material.poisson_ratio = 0.0;
   p.material.shear_modulus = 450e6 / 2;
@@ -70,7 +72,7 @@ TEST(BeamBending, ClampedStripMatchesEulerBernoulliWithinTwoPercent)
   p.mesh = {24, 2, 1};
   const BeltSpan span(p);
 
-  const double b = p.trough.belt_width(), h = p.material.thickness, L = p.idlers.spacing;
+  const double b = p.trough.belt_width(), h = p.material.thickness, L = p.trough.length;
   const double EI = p.material.longitudinal_modulus * b * h * h * h / 12;
   const double expected = p.load.line_load * std::pow(L, 4) / (384 * EI);
   const double w = -span.midsurface_displacement(L / 2, 0).z();
@@ -85,7 +87,7 @@ TEST(Equilibrium, SupportReactionsBalanceLoadAndSelfWeight)
   p.load.line_load = 300;
   const BeltSpan span(p);
 
-  const double expected = -(p.load.line_load + line_weight(p)) * p.idlers.spacing;
+  const double expected = -(p.load.line_load + line_weight(p)) * p.trough.length;
   const Eigen::Vector3d load = span.total_applied_load();
   EXPECT_NEAR(load.z(), expected, 1e-10 * std::abs(expected));
   const Eigen::Vector3d reaction = span.total_support_reaction();

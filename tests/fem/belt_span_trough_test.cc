@@ -18,8 +18,9 @@ constexpr double degree = M_PI / 180;
 double krause_hettler_active_pressure()
 {
   using namespace theory;
-  const KrauseHettlerWedge wedge({35 * degree, 0.13, 0.3},
-                                 {46 * degree, 26 * degree, 15 * degree, 1590});
+  TroughSection rig; // 35 deg, L = 0.13 m, half width 0.3 m
+  rig.surcharge_angle = 15 * degree;
+  const KrauseHettlerWedge wedge(rig, {46 * degree, 26 * degree, 1590});
   const double thrust = wedge.solve_closed_form(EarthPressureState::active).thrust;
   return pad_normal_load(thrust, 26 * degree, 0.055, 0.13).normal_pressure;
 }
@@ -96,12 +97,12 @@ TEST(TroughedBelt, WingRotationGrowsAsTransverseModulusFallsWhileTheWingActsAsAP
 // the chord fold -> edge, the trough opening, turns less again (docs/fem.md).
 TEST(TroughedBelt, BelowThePlateRangeTheWingBendsInsteadOfTurning)
 {
-  const TroughCrossSection section(TroughShape{}, BeltMaterial{}.thickness);
+  const TroughCrossSection section(TroughSection{}, BeltMaterial{}.thickness);
   const double c = section.fold_s(), e = section.edge_s(), piece = 0.05 * (e - c);
   double fold_slope = 0, edge_slope = 0, opening = 0;
   for (const double modulus : {400e6, 50e6, 10e6, 2e6}) {
     const BeltSpan span(with_transverse_modulus(modulus));
-    const double x = span.parameters().idlers.spacing / 2;
+    const double x = span.parameters().trough.length / 2;
     const double fold = span.chord_rotation(x, c, c + piece);
     const double edge = span.chord_rotation(x, e - piece, e);
     const double whole = span.chord_rotation(x, c, e);

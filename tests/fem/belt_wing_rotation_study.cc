@@ -20,7 +20,7 @@ int main(int argc, char** argv)
   p.load.wing_pressure = 622;
   p.load.line_load = arg(4, 0);
   const TroughCrossSection section(p.trough, p.material.thickness);
-  const double x = p.idlers.spacing / 2, c = section.fold_s(), e = section.edge_s();
+  const double x = p.trough.length / 2, c = section.fold_s(), e = section.edge_s();
   const double piece = 0.05 * (e - c), degree = M_PI / 180;
   const Eigen::Vector2d normal = section.normal(Panel::right_wing);
 

@@ -10,7 +10,7 @@ const double thickness = 9e-3;
 
 TEST(IdlerRollLines, ThreeRollsOnTheBeltUnderside)
 {
-  const TroughCrossSection section(TroughShape{}, thickness);
+  const TroughCrossSection section(TroughSection{}, thickness);
   const std::vector<RollLine> rolls = idler_roll_lines(IdlerSet{}, section);
   ASSERT_EQ(rolls.size(), 3u);
   EXPECT_NEAR(rolls[0].start.y(), -thickness / 2, 1e-12);
@@ -19,7 +19,7 @@ TEST(IdlerRollLines, ThreeRollsOnTheBeltUnderside)
   const RollLine& right = rolls[2];
   EXPECT_NEAR((right.start - section.point(section.fold_s(), -thickness / 2)).norm(), 0, 1e-12);
   const Eigen::Vector2d d = right.end - right.start;
-  EXPECT_NEAR(std::atan2(d.y(), d.x()), TroughShape{}.trough_angle, 1e-12);
+  EXPECT_NEAR(std::atan2(d.y(), d.x()), TroughSection{}.wing_angle, 1e-12);
   EXPECT_NEAR(d.norm(), IdlerSet{}.wing_roll_length, 1e-12);
   EXPECT_NEAR(right.normal.dot(d), 0, 1e-12);
   EXPECT_GT(right.normal.y(), 0);
@@ -40,8 +40,8 @@ protected:
     EXPECT_FALSE(s.add_node(NodeDofs{{9, 10, 11}}, NodeDofs{{9, 10, 11}},
                             section.point(0.2, h))); // top face
   }
-  TroughCrossSection section{TroughShape{}, thickness};
-  std::vector<RollLine> rolls = idler_roll_lines(IdlerSet{1.2, 0.23, 0.19}, section);
+  TroughCrossSection section{TroughSection{}, thickness};
+  std::vector<RollLine> rolls = idler_roll_lines(IdlerSet{0.23, 0.19}, section);
 };
 
 TEST_F(TwoNodeSupports, ConstraintsAreNormalDisplacementsOfTheRolls)
@@ -56,7 +56,7 @@ TEST_F(TwoNodeSupports, ConstraintsAreNormalDisplacementsOfTheRolls)
   EXPECT_EQ(lines[1].dof, 5u);
   ASSERT_EQ(lines[1].entries.size(), 1u);
   EXPECT_EQ(lines[1].entries[0].first, 4u);
-  EXPECT_NEAR(lines[1].entries[0].second, std::tan(TroughShape{}.trough_angle), 1e-12);
+  EXPECT_NEAR(lines[1].entries[0].second, std::tan(TroughSection{}.wing_angle), 1e-12);
   // Fold node on both rolls: u_y = u_z = 0.
   EXPECT_EQ(lines[2].dof, 7u);
   EXPECT_EQ(lines[3].dof, 8u);

@@ -8,14 +8,14 @@ namespace {
 
 TEST(TroughCrossSection, DefaultIsThe600mmRigTrough)
 {
-  const TroughShape shape;
+  const TroughSection shape;
   EXPECT_NEAR(shape.belt_width(), 0.6, 1e-12);
-  EXPECT_NEAR(shape.trough_angle * 180 / M_PI, 35.0, 1e-12);
+  EXPECT_NEAR(shape.wing_angle * 180 / M_PI, 35.0, 1e-12);
 
   const TroughCrossSection section(shape, 9e-3);
   const Eigen::Vector2d edge = section.point(section.edge_s(), 0);
-  EXPECT_NEAR(edge.x(), 0.11 + 0.19 * std::cos(shape.trough_angle), 1e-12);
-  EXPECT_NEAR(edge.y(), 0.19 * std::sin(shape.trough_angle), 1e-12);
+  EXPECT_NEAR(edge.x(), 0.11 + 0.19 * std::cos(shape.wing_angle), 1e-12);
+  EXPECT_NEAR(edge.y(), 0.19 * std::sin(shape.wing_angle), 1e-12);
   const Eigen::Vector2d left = section.point(-section.edge_s(), 0);
   EXPECT_NEAR(left.x(), -edge.x(), 1e-12);
   EXPECT_NEAR(left.y(), edge.y(), 1e-12);
@@ -23,7 +23,7 @@ TEST(TroughCrossSection, DefaultIsThe600mmRigTrough)
 
 TEST(TroughCrossSection, NormalsPointIntoTheTroughAndOffsetsArePlane)
 {
-  const TroughCrossSection section(TroughShape{}, 9e-3);
+  const TroughCrossSection section(TroughSection{}, 9e-3);
   EXPECT_GT(section.normal(Panel::right_wing).y(), 0);
   EXPECT_LT(section.normal(Panel::right_wing).x(), 0);
   EXPECT_GT(section.normal(Panel::left_wing).x(), 0);
@@ -41,26 +41,26 @@ TEST(TroughCrossSection, NormalsPointIntoTheTroughAndOffsetsArePlane)
 
 TEST(TroughCrossSection, TopWidthIsShortenedByTheMitres)
 {
-  const TroughShape shape;
+  const TroughSection shape;
   const double thickness = 9e-3;
   const TroughCrossSection section(shape, thickness);
   // Inner side of each fold: shortened by 2 (h/2) tan(beta/2).
-  const double expected = shape.belt_width() - 2 * thickness * std::tan(shape.trough_angle / 2);
+  const double expected = shape.belt_width() - 2 * thickness * std::tan(shape.wing_angle / 2);
   EXPECT_NEAR(section.top_width(), expected, 1e-12);
 
-  TroughShape flat;
-  flat.trough_angle = 0;
+  TroughSection flat;
+  flat.wing_angle = 0;
   EXPECT_NEAR(TroughCrossSection(flat, thickness).top_width(), 0.6, 1e-12);
 }
 
 TEST(TroughCrossSection, PanelsSplitAtTheFolds)
 {
-  const TroughCrossSection section(TroughShape{}, 9e-3);
+  const TroughCrossSection section(TroughSection{}, 9e-3);
   EXPECT_EQ(section.panel(0.0), Panel::centre);
   EXPECT_EQ(section.panel(0.11), Panel::centre);
   EXPECT_EQ(section.panel(0.12), Panel::right_wing);
   EXPECT_EQ(section.panel(-0.12), Panel::left_wing);
-  EXPECT_THROW(TroughCrossSection(TroughShape{0.2, 0.2, 2.0}, 9e-3), std::invalid_argument);
+  EXPECT_THROW(TroughCrossSection(TroughSection{0.2, 0.2, 2.0}, 9e-3), std::invalid_argument);
 }
 
 } // namespace

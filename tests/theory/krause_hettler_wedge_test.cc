@@ -28,10 +28,23 @@ const PaperMaterial paper[] = {
     {"magnetite", 30, 57, 23, 2070, 40, 70, 139.9, 6.7, 0.9, 1544.2, 73.6, 10.3},
 };
 
+// One wing with the material edge at its top, in a trough of the given half width.
+beltsim::trough::TroughSection wing(double beta, double loaded_length, double half_width,
+                                    double surcharge_angle)
+{
+  return {.centre_width = 2 * (half_width - loaded_length),
+          .wing_length = loaded_length,
+          .wing_angle = beta,
+          .loaded_wing_length = loaded_length,
+          .surcharge_angle = surcharge_angle};
+}
+
+// The rig's trough (the TroughSection defaults: 35 deg, L = 0.13 m, half width 0.3 m).
 KrauseHettlerWedge rig_wedge(const PaperMaterial& m)
 {
-  return KrauseHettlerWedge({35 * deg, 0.13, 0.3},
-                            {m.phi_i * deg, m.phi_w * deg, m.lambda * deg, m.bulk_density});
+  beltsim::trough::TroughSection rig;
+  rig.surcharge_angle = m.lambda * deg;
+  return KrauseHettlerWedge(rig, {m.phi_i * deg, m.phi_w * deg, m.bulk_density});
 }
 
 // Table 3 prints rounded numbers, so compare within 2% of the printed value
@@ -48,7 +61,7 @@ TEST(KrauseHettlerWedge, VerticalSmoothWallGivesRankine)
   // β = 90°, λ = 0, φ_w = 0: K_a = tan²(45° − φ/2) at θ = 45° + φ/2, and
   // K_p = tan²(45° + φ/2) at θ = 45° − φ/2.
   const double phi = 35 * deg, H = 2.0, rho = 1800;
-  const KrauseHettlerWedge wedge({90 * deg, H, 100.0}, {phi, 0.0, 0.0, rho});
+  const KrauseHettlerWedge wedge(wing(90 * deg, H, 100.0, 0.0), {phi, 0.0, rho});
   const double weight_scale = 0.5 * rho * g * H * H;
   for (const auto& solution : {wedge.solve_closed_form(EarthPressureState::active),
                                wedge.solve_numerically(EarthPressureState::active)}) {
@@ -67,7 +80,7 @@ TEST(KrauseHettlerWedge, VerticalRoughWallGivesCoulomb)
   // Coulomb (1776) for a vertical wall, horizontal fill and wall friction δ:
   // K = cos²φ / (cos δ (1 ± √(sin(φ+δ) sin φ / cos δ))²), − for passive.
   const double phi = 30 * deg, delta = 20 * deg, H = 1.5, rho = 1600;
-  const KrauseHettlerWedge wedge({90 * deg, H, 100.0}, {phi, delta, 0.0, rho});
+  const KrauseHettlerWedge wedge(wing(90 * deg, H, 100.0, 0.0), {phi, delta, rho});
   const double root = std::sqrt(std::sin(phi + delta) * std::sin(phi) / std::cos(delta));
   const double k_active = std::pow(std::cos(phi), 2) / (std::cos(delta) * std::pow(1 + root, 2));
   const double k_passive = std::pow(std::cos(phi), 2) / (std::cos(delta) * std::pow(1 - root, 2));
@@ -134,8 +147,8 @@ TEST(KrauseHettlerWedge, ClosedFormAgreesWithNumericalOverSweep)
       for (double phi_w = 15; phi_w <= 35; phi_w += 5)
         for (double lambda = 5; lambda <= 25; lambda += 5)
           for (const auto state : {EarthPressureState::active, EarthPressureState::passive}) {
-            const KrauseHettlerWedge wedge({beta * deg, 0.13, 10.0},
-                                           {phi_i * deg, phi_w * deg, lambda * deg, 1600});
+            const KrauseHettlerWedge wedge(wing(beta * deg, 0.13, 10.0, lambda * deg),
+                                           {phi_i * deg, phi_w * deg, 1600});
             try {
               const auto closed = wedge.solve_closed_form(state);
               const auto numerical = wedge.solve_numerically(state);
@@ -158,8 +171,8 @@ TEST(KrauseHettlerWedge, ClosedFormAgreesWithNumericalOverSweep)
 TEST(KrauseHettlerWedge, RejectsGeometryWithoutWedge)
 {
   const auto make = [](double beta, double phi_i, double phi_w, double lambda, double half) {
-    return KrauseHettlerWedge({beta * deg, 0.13, half},
-                              {phi_i * deg, phi_w * deg, lambda * deg, 1600});
+    return KrauseHettlerWedge(wing(beta * deg, 0.13, half, lambda * deg),
+                              {phi_i * deg, phi_w * deg, 1600});
   };
   // Free surface steeper than the internal friction angle.
   EXPECT_THROW(make(35, 20, 15, 25, 0.3).solve_closed_form(EarthPressureState::active),
