@@ -12,4 +12,4 @@ add_library(beltsim_fem STATIC
   trough_geometry.cc)
 beltsim_dealii_target(beltsim_fem)
 # Plain signature only: deal_ii_setup_target() used it on this target.
-target_link_libraries(beltsim_fem Eigen3::Eigen cholmod beltsim_trough)
+target_link_libraries(beltsim_fem Eigen3::Eigen cholmod beltsim_trough beltsim_atomic_file)

@@ -1,34 +1,17 @@
 // VTU/PVD output of a BeltSpan: displacement and cell stresses.
 #include "fem/belt_span.h"
 #include "fem/belt_span_impl.h"
+#include "output/atomic_file.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include <sstream>
 
 namespace beltsim::fem {
 
 using namespace dealii;
-
-namespace {
-// Writes through a temporary file and renames it, so that an interrupted run
-// never leaves a truncated file behind.
-template <typename Writer>
-void write_atomically(const std::filesystem::path& path, Writer&& write)
-{
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    write(out);
-    if (!out)
-      throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-} // namespace
 
 void BeltSpan::write_vtu(const std::string& directory, const std::string& basename) const
 {
@@ -68,10 +51,11 @@ void BeltSpan::write_vtu(const std::string& directory, const std::string& basena
 
   const std::filesystem::path dir(directory);
   const std::string vtu = basename + ".vtu";
-  write_atomically(dir / vtu, [&](std::ostream& out) { data_out.write_vtu(out); });
-  write_atomically(dir / (basename + ".pvd"), [&](std::ostream& out) {
-    DataOutBase::write_pvd_record(out, {{0.0, vtu}});
-  });
+  std::ostringstream vtu_text, pvd_text;
+  data_out.write_vtu(vtu_text);
+  DataOutBase::write_pvd_record(pvd_text, {{0.0, vtu}});
+  output::write_file_atomically(dir / vtu, vtu_text.str());
+  output::write_file_atomically(dir / (basename + ".pvd"), pvd_text.str());
 }
 
 } // namespace beltsim::fem

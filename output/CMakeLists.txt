@@ -1,6 +1,8 @@
 # The output layer: files of runs, kept out of the physics cores (dem/ has no I/O libraries).
+# Atomic writes are a std-only library of their own, so that fem/ writes its VTU through them
+# without depending on the DEM, HDF5 or JSON.
+beltsim_plain_library(beltsim_atomic_file SOURCES atomic_file.cc)
 beltsim_plain_library(beltsim_output SOURCES
-  atomic_file.cc
   dem_snapshots.cc
   hdf5_file.cc
   hdf5_reader.cc
@@ -9,7 +11,7 @@ beltsim_plain_library(beltsim_output SOURCES
   sensor_series.cc
   vtu_file.cc
 )
-target_link_libraries(beltsim_output PUBLIC beltsim_dem nlohmann_json::nlohmann_json
+target_link_libraries(beltsim_output PUBLIC beltsim_atomic_file beltsim_dem nlohmann_json::nlohmann_json
   PRIVATE HDF5::HDF5)
 target_compile_definitions(beltsim_output PUBLIC
   BELTSIM_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
