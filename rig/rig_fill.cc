@@ -95,30 +95,30 @@ FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDi
     report.particles = p.n_owned();
     for (std::size_t i = 0; i < p.n_owned(); ++i)
       report.mass += p.mass[i];
-    report.bulk_density = report.mass / (g.fill_area() * g.length);
+    report.bulk_density = report.mass / (g.trough.fill_area() * g.trough.length);
     report.kinetic_energy = dem.kinetic_energy();
     return report;
   };
 
   // 1. Generate particles in the cross-section.
   std::mt19937_64 rng(s.seed);
-  const double y_top = 0.5 * g.base_width + g.side_length * std::cos(g.mean_side_angle);
+  const double y_top = g.trough.top_half_width();
   std::vector<dem::InsertedParticle> generated;
   if (s.method == FillMethod::lattice) {
-    const double z_top = s.overfill * g.fill_surface_height(0.0) + sizes.max_diameter();
+    const double z_top = s.overfill * g.trough.fill_surface_height(0.0) + sizes.max_diameter();
     const auto inside = [&](const dem::Vec3& x, double r) {
-      return g.inside_trough(x.y(), x.z(), r) &&
-             x.z() <= s.overfill * g.fill_surface_height(x.y()) + r;
+      return g.trough.inside(x.y(), x.z(), r) &&
+             x.z() <= s.overfill * g.trough.fill_surface_height(x.y()) + r;
     };
-    generated = dem::lattice_insertion({0.0, -y_top, 0.0}, {g.length, y_top, z_top}, sizes,
+    generated = dem::lattice_insertion({0.0, -y_top, 0.0}, {g.trough.length, y_top, z_top}, sizes,
                                        std::numeric_limits<std::size_t>::max(), rng, inside);
   } else {
     // Clear of the end walls; above the sides' tops the column keeps the trough's width.
     const auto inside = [&](const dem::Vec3& x, double r) {
-      return x.x() >= r && x.x() <= g.length - r && x.z() <= s.pour_height - r &&
-             g.inside_trough(x.y(), x.z(), r);
+      return x.x() >= r && x.x() <= g.trough.length - r && x.z() <= s.pour_height - r &&
+             g.trough.inside(x.y(), x.z(), r);
     };
-    generated = random_insertion({0.0, -y_top, 0.0}, {g.length, y_top, s.pour_height}, sizes,
+    generated = random_insertion({0.0, -y_top, 0.0}, {g.trough.length, y_top, s.pour_height}, sizes,
                                  s.pour_fraction, rng, inside);
   }
   for (const auto& q : generated)
@@ -132,7 +132,7 @@ FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDi
   // 3. Remove the particles whose centre lies above the target surface: they are moved far
   //    below the domain, so the DEM's own removal drops them with their contact history.
   for (std::size_t i = 0; i < p.n_owned(); ++i)
-    if (p.x[i].z() > g.fill_surface_height(p.x[i].y())) {
+    if (p.x[i].z() > g.trough.fill_surface_height(p.x[i].y())) {
       p.x[i].z() = dem.settings().domain_lower.z() - 1.0;
       ++report.removed_by_shaping;
     }

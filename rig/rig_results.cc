@@ -66,14 +66,14 @@ RigResults analyse_rig(const RigSimulation& sim, int phase_bins)
   out.cycles_used = out.pads.empty() ? 0 : out.pads.front().trace.cycles;
 
   ProfileResult& p = out.profile;
-  p.distance = sim.profile(Side::left)->bin_centres();
-  p.left_closed = sim.profile_pressure(Side::left, 0);
-  p.left_open = sim.profile_pressure(Side::left, 1);
-  p.right_closed = sim.profile_pressure(Side::right, 0);
-  p.right_open = sim.profile_pressure(Side::right, 1);
+  p.distance = sim.profile(Panel::left_wing)->bin_centres();
+  p.left_closed = sim.profile_pressure(Panel::left_wing, 0);
+  p.left_open = sim.profile_pressure(Panel::left_wing, 1);
+  p.right_closed = sim.profile_pressure(Panel::right_wing, 0);
+  p.right_open = sim.profile_pressure(Panel::right_wing, 1);
   p.open = mean_of(p.left_open, p.right_open);
   p.closed = mean_of(p.left_closed, p.right_closed);
-  const double L = s.geometry.loaded_side_length;
+  const double L = s.geometry.trough.loaded_wing_length;
   p.open_summary = summarise_profile(p.distance, p.open, L);
   p.closed_summary = summarise_profile(p.distance, p.closed, L);
   return out;

@@ -26,10 +26,10 @@ long planned_steps(const RigSettings& s, double dt, double frequency)
 // The DEM scene's settings with the rig's domain: spilled particles fall out of it.
 dem::DemSettings with_rig_domain(dem::DemSettings d, const RigGeometry& g)
 {
-  const double reach = 0.5 * g.base_width + g.side_length + 0.05;
+  const double reach = 0.5 * g.trough.centre_width + g.trough.wing_length + 0.05;
   d.periodic_x = g.periodic;
   d.domain_lower = {g.periodic ? 0.0 : -0.05, -reach, -0.05};
-  d.domain_upper = {g.periodic ? g.length : g.length + 0.05, reach, reach + 0.5};
+  d.domain_upper = {g.periodic ? g.trough.length : g.trough.length + 0.05, reach, reach + 0.5};
   return d;
 }
 
@@ -61,7 +61,7 @@ RigSimulation::RigSimulation(const RigSettings& s, const dem::DemSettings& dem,
   if (!g.periodic) {
     dem_.walls().add_plane({dem::Vec3::Zero(), dem::Vec3::UnitX(), end_wall_material, {}});
     dem_.walls().add_plane(
-        {dem::Vec3(g.length, 0.0, 0.0), -dem::Vec3::UnitX(), end_wall_material, {}});
+        {dem::Vec3(g.trough.length, 0.0, 0.0), -dem::Vec3::UnitX(), end_wall_material, {}});
   }
 }
 
@@ -86,15 +86,15 @@ void RigSimulation::add_sensors()
 {
   const RigGeometry& g = s_.geometry;
   const CycleClock c = clock();
-  for (Side side : both_sides) {
+  for (Panel side : both_wings) {
     const int wall = trough_wall_; // pads and profiles select their side by position
     for (const auto& [position, start] :
          {std::pair{"bottom", s_.pads.bottom_start}, std::pair{"top", s_.pads.top_start}}) {
       dem::PressurePadSettings p;
       p.name = std::string(to_string(side)) + " " + position;
       p.wall = wall;
-      p.centre = g.point_on_side(side, start + 0.5 * s_.pads.size, 0.5 * g.length);
-      p.axis_u = g.up_side(side, g.mean_side_angle);
+      p.centre = g.point_on_side(side, start + 0.5 * s_.pads.size, 0.5 * g.trough.length);
+      p.axis_u = g.up_side(side, g.trough.wing_angle);
       p.axis_v = dem::Vec3::UnitX();
       p.length_u = p.length_v = s_.pads.size;
       p.interval = s_.pads.sample_interval;
@@ -105,10 +105,10 @@ void RigSimulation::add_sensors()
     l.name = std::string(to_string(side)) + " profile";
     l.wall = wall;
     l.origin = g.junction(side);
-    l.direction = g.up_side(side, g.mean_side_angle);
+    l.direction = g.up_side(side, g.trough.wing_angle);
     l.bin_width = s_.measurement.bin_width;
-    l.n_bins = static_cast<int>(std::floor(g.side_length / l.bin_width + 1e-9));
-    l.lateral_width = g.length;
+    l.n_bins = static_cast<int>(std::floor(g.trough.wing_length / l.bin_width + 1e-9));
+    l.lateral_width = g.trough.length;
     // ProfileWindow phases count from t = 0; the cycle starts at t_start.
     const double shift = c.frequency * c.t_start;
     const auto window = [&](const char* name, double phase) {
@@ -122,7 +122,7 @@ void RigSimulation::add_sensors()
     };
     l.windows = {window("closed", s_.measurement.closed_phase),
                  window("open", s_.measurement.open_phase)};
-    profiles_[static_cast<int>(side)] = &dem_.add_sensor(std::make_unique<dem::LoadProfile>(l));
+    profiles_[wing_index(side)] = &dem_.add_sensor(std::make_unique<dem::LoadProfile>(l));
   }
 }
 
@@ -170,9 +170,9 @@ double RigSimulation::cycles_run() const
   return (dem_.step_count() - step_start_) * dem_.settings().time_step * motion_->frequency();
 }
 
-std::vector<double> RigSimulation::profile_pressure(Side side, std::size_t w) const
+std::vector<double> RigSimulation::profile_pressure(Panel side, std::size_t w) const
 {
-  return profiles_[static_cast<int>(side)]->pressure(w);
+  return profiles_[wing_index(side)]->pressure(w);
 }
 
 void RigSimulation::write_restart(std::ostream& stream)

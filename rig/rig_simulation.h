@@ -65,7 +65,7 @@ struct RigSettings
 struct RigPad
 {
   std::string name; // "left bottom", ...
-  Side side;
+  Panel side;
   double start; // lower edge from the junction [m]
   const dem::PressurePad* sensor;
 };
@@ -95,11 +95,11 @@ public:
   // What was measured, including the part before a restart.
   const dem::TimeSeries& pad_series(std::size_t k) const { return pads_.at(k).sensor->pressure(); }
   // Load profile [Pa] of a side; window 0 is the closed state, window 1 the open one.
-  std::vector<double> profile_pressure(Side s, std::size_t window) const;
+  std::vector<double> profile_pressure(Panel s, std::size_t window) const;
 
   const FillReport& fill_report() const { return fill_; }
   const std::vector<RigPad>& pads() const { return pads_; }
-  const dem::LoadProfile* profile(Side s) const { return profiles_[static_cast<int>(s)]; }
+  const dem::LoadProfile* profile(Panel s) const { return profiles_[wing_index(s)]; }
   // The cycle phase of the oscillation, with the discarded cycles.
   CycleClock clock() const;
   const SideAngle& motion() const { return *motion_; }

@@ -95,8 +95,9 @@ std::unique_ptr<SideAngle> read_side_angle_table(const std::string& path)
   return std::make_unique<TableSideAngle>(std::move(t), std::move(beta));
 }
 
-SideKinematics::SideKinematics(const RigGeometry& g, Side s, const SideAngle& angle, double t_start)
-    : hinge_(g.junction(s)), axis_(side_sign(s), 0.0, 0.0), mean_angle_(g.mean_side_angle),
+SideKinematics::SideKinematics(const RigGeometry& g, Panel s, const SideAngle& angle,
+                               double t_start)
+    : hinge_(g.junction(s)), axis_(side_sign(s), 0.0, 0.0), mean_angle_(g.trough.wing_angle),
       angle_(angle), t_start_(t_start)
 {
 }
@@ -114,7 +115,8 @@ dem::RigidMotion SideKinematics::at(double t) const
 }
 
 TroughSideMotion::TroughSideMotion(const RigGeometry& g, const SideAngle& angle, double t_start)
-    : g_(g), left_(g, Side::left, angle, t_start), right_(g, Side::right, angle, t_start)
+    : g_(g), left_(g, Panel::left_wing, angle, t_start),
+      right_(g, Panel::right_wing, angle, t_start)
 {
 }
 
@@ -127,7 +129,7 @@ void TroughSideMotion::place(const dem::MeshMotionContext& c, dem::TriangleMesh&
     x_[i] = mesh.reference_vertex(i);
     v_[i] = dem::Vec3::Zero();
     if (const auto side = moving_side(g_, x_[i])) {
-      const dem::RigidMotion& m = motion[static_cast<int>(*side)];
+      const dem::RigidMotion& m = motion[wing_index(*side)];
       x_[i] = m.position(x_[i]);
       v_[i] = m.velocity_at(x_[i]);
     }

@@ -69,7 +69,7 @@ std::unique_ptr<SideAngle> read_side_angle_table(const std::string& path);
 class SideKinematics final : public dem::WallKinematics
 {
 public:
-  SideKinematics(const RigGeometry& g, Side s, const SideAngle& angle, double t_start);
+  SideKinematics(const RigGeometry& g, Panel s, const SideAngle& angle, double t_start);
   dem::RigidMotion at(double t) const override;
 
 private:

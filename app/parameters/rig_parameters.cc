@@ -84,13 +84,10 @@ void RigParameters::parse(dealii::ParameterHandler& prm, const trough::TroughSec
                           double pad_size)
 {
   rig::RigGeometry& g = settings.geometry;
-  g.base_width = trough.centre_width;
-  g.side_length = trough.wing_length;
-  g.mean_side_angle = drive.mean_angle = trough.wing_angle;
-  g.loaded_side_length = trough.loaded_wing_length;
-  g.surcharge_angle = trough.surcharge_angle;
+  g.trough = trough;
+  drive.mean_angle = trough.wing_angle;
   prm.enter_subsection("rig");
-  g.length = prm.get_double("length");
+  g.trough.length = prm.get_double("length");
   g.periodic = prm.get("boundary") == "periodic";
   drive.frequency = prm.get_double("frequency");
   drive.stroke = prm.get_double("stroke");
@@ -136,10 +133,10 @@ void RigParameters::parse(dealii::ParameterHandler& prm, const trough::TroughSec
   if (table && angle_table.empty())
     throw InputError("rig/angle table: needs a CSV file when rig/motion = table");
   for (double start : {settings.pads.bottom_start, settings.pads.top_start})
-    if (start + pad_size > g.side_length)
+    if (start + pad_size > g.trough.wing_length)
       throw InputError("measurement/bottom pad start, top pad start: a pad of pads/length " +
                        std::to_string(pad_size) + " m must end within trough/wing length");
-  if (!(pad_size <= g.length))
+  if (!(pad_size <= g.trough.length))
     throw InputError("pads/length must not exceed rig/length");
   try {
     g.validate();

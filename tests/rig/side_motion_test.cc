@@ -69,8 +69,8 @@ TEST(TableSideAngle, ReadsCsvInDegrees)
 TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
 {
   RigGeometry g;
-  g.mean_side_angle = 35.0 * deg;
-  g.surcharge_angle = 15.0 * deg;
+  g.trough.wing_angle = 35.0 * deg;
+  g.trough.surcharge_angle = 15.0 * deg;
   const DriveSideAngle drive(paper_drive());
   TroughSideMotion motion(g, drive, 1.0);
   const dem::WallContactList no_contacts;
@@ -86,10 +86,10 @@ TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
     }
     const dem::Vec3 d = mesh.vertex(v) - g.junction(*side) - dem::Vec3(mesh.vertex(v).x(), 0, 0);
     EXPECT_NEAR(std::atan2(d.z(), std::abs(d.y())), beta, 1e-12);
-    EXPECT_NEAR(d.norm(), g.side_length, 1e-12);
+    EXPECT_NEAR(d.norm(), g.trough.wing_length, 1e-12);
     EXPECT_GT(d.y() * side_sign(*side), 0.0); // still on its own side
     // Vertex velocity: |ω × r| = (dβ/dt) r.
-    EXPECT_NEAR(mesh.vertex_velocity(v).norm(), drive.rate(0.1) * g.side_length, 1e-12);
+    EXPECT_NEAR(mesh.vertex_velocity(v).norm(), drive.rate(0.1) * g.trough.wing_length, 1e-12);
   }
   motion.place({1.05, 0.0, 0, no_contacts}, mesh); // closing, mid-stroke
   for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
@@ -108,9 +108,9 @@ TEST(SideKinematics, TurnsBothSidesSteeperAndMovesTheirVerticesRigidly)
 TEST(SideKinematics, RestsBeforeTheStart)
 {
   RigGeometry g;
-  g.mean_side_angle = 35.0 * deg;
+  g.trough.wing_angle = 35.0 * deg;
   const DriveSideAngle drive(paper_drive());
-  const SideKinematics k(g, Side::left, drive, 1.0);
+  const SideKinematics k(g, Panel::left_wing, drive, 1.0);
   const dem::RigidMotion m = k.at(0.5);
   EXPECT_TRUE(m.rotation.isIdentity(0.0));
   EXPECT_EQ(m.angular_velocity.norm(), 0.0);
