@@ -38,15 +38,15 @@ rig::RigRecording recording(const rig::RigSimulation& sim)
     r.pads.push_back({sim.pads()[k].name, std::move(series.time), std::move(series.value)});
   }
   r.sample_interval = s.pads.sample_interval;
-  r.profiles.distance = sim.profile(rig::Side::left)->bin_centres();
-  r.profiles.left_closed = sim.profile_pressure(rig::Side::left, 0);
-  r.profiles.left_open = sim.profile_pressure(rig::Side::left, 1);
-  r.profiles.right_closed = sim.profile_pressure(rig::Side::right, 0);
-  r.profiles.right_open = sim.profile_pressure(rig::Side::right, 1);
+  r.profiles.distance = sim.profile(trough::Panel::left_wing)->bin_centres();
+  r.profiles.left_closed = sim.profile_pressure(trough::Panel::left_wing, 0);
+  r.profiles.left_open = sim.profile_pressure(trough::Panel::left_wing, 1);
+  r.profiles.right_closed = sim.profile_pressure(trough::Panel::right_wing, 0);
+  r.profiles.right_open = sim.profile_pressure(trough::Panel::right_wing, 1);
   r.clock = sim.clock();
   r.open = {s.measurement.open_phase, s.measurement.phase_half_width};
   r.closed = {s.measurement.closed_phase, s.measurement.phase_half_width};
-  r.loaded_length = s.geometry.loaded_side_length;
+  r.loaded_length = s.geometry.trough.loaded_wing_length;
   return r;
 }
 
@@ -69,8 +69,7 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   pads_.parse(prm);
   dem_.parse(prm);
   snapshots_.parse(prm);
-  rig_.parse(prm, trough_.wing_angle, trough_.loaded_wing_length, material_.surcharge_angle,
-             pads_.length);
+  rig_.parse(prm, trough_, pads_.length);
   rig_.settings.fill.seed = dem_.seed;
   dem_.check_time_step(materials(),
                        dem::make_size_distribution(material_.size_distribution)->min_diameter());
@@ -91,9 +90,7 @@ theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
 {
   // The wedge of the same material on the same side, as `beltsim theory` computes it.
   return theory::wedge_pad_pressures(
-      {trough_.wing_angle, trough_.loaded_wing_length, trough_.half_width},
-      {material_.internal_friction_angle, material_.wall_friction_angle, material_.surcharge_angle,
-       bulk_density},
+      trough_, {material_.internal_friction_angle, material_.wall_friction_angle, bulk_density},
       pads_.length);
 }
 

@@ -6,4 +6,4 @@ beltsim_plain_library(beltsim_rig SOURCES
   rig_simulation.cc
   side_motion.cc
 )
-target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory beltsim_analysis)
+target_link_libraries(beltsim_rig PUBLIC beltsim_dem beltsim_theory beltsim_analysis beltsim_trough)

@@ -2,8 +2,9 @@
 
 namespace beltsim::theory {
 
-WedgePadPressures wedge_pad_pressures(const WingGeometry& geometry, const WedgeMaterial& material,
-                                      double pad_length, double gravity)
+WedgePadPressures wedge_pad_pressures(const trough::TroughSection& geometry,
+                                      const WedgeMaterial& material, double pad_length,
+                                      double gravity)
 {
   const KrauseHettlerWedge wedge(geometry, material, gravity);
   const auto pressure = [&](EarthPressureState state) {

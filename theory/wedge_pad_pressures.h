@@ -13,10 +13,11 @@ struct WedgePadPressures
   double passive; ///< [Pa] of the passive wedge
 };
 
-/// Both critical wedges by the closed form on a wing of `geometry` filled with `material`, each
-/// thrust spread over a pad of `pad_length` [m] along the belt and the loaded wing length.
-/// Throws NoWedgeError where a wedge does not exist.
-WedgePadPressures wedge_pad_pressures(const WingGeometry& geometry, const WedgeMaterial& material,
-                                      double pad_length, double gravity = 9.81);
+/// Both critical wedges by the closed form on a wing of the trough `geometry` filled with
+/// `material`, each thrust spread over a pad of `pad_length` [m] along the belt and the loaded wing
+/// length. Throws NoWedgeError where a wedge does not exist.
+WedgePadPressures wedge_pad_pressures(const trough::TroughSection& geometry,
+                                      const WedgeMaterial& material, double pad_length,
+                                      double gravity = 9.81);
 
 } // namespace beltsim::theory
