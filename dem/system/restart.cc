@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -96,20 +97,19 @@ void write_sensors(OutputArchive& out, const DemSystem& dem)
 
 void read_sensors(InputArchive& in, DemSystem& dem)
 {
-  std::vector<std::pair<std::string, std::string>> stored(in.get<std::uint64_t>());
-  for (auto& [name, state] : stored) {
-    name = in.get_string();
-    state = in.get_string();
+  // By name: names are unique within a scene (Sensor::name), and a continuation may add or
+  // leave out sensors.
+  std::map<std::string, std::string> stored;
+  for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
+    std::string name = in.get_string();
+    stored[name] = in.get_string();
   }
   for (const auto& s : dem.sensors())
-    for (auto& [name, state] : stored)
-      if (name == s->name()) {
-        std::istringstream block(state, std::ios::binary);
-        InputArchive a(block);
-        s->read_state(a);
-        name.clear(); // a second sensor of that name takes the next state of it
-        break;
-      }
+    if (const auto it = stored.find(s->name()); it != stored.end()) {
+      std::istringstream block(it->second, std::ios::binary);
+      InputArchive a(block);
+      s->read_state(a);
+    }
 }
 
 } // namespace
