@@ -22,6 +22,7 @@ struct SensorContext
   const WallContactList& wall_contacts;
   std::size_t pair_contacts;
   std::size_t wall_contact_count;
+  double contact_power; // DemSystem::contact_power() [W]
 };
 
 struct TimeSeries

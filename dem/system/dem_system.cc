@@ -187,7 +187,10 @@ void DemSystem::rebuild_neighbours()
 
 void DemSystem::compute_contact_forces()
 {
-  pair_contacts_ = compute_particle_contacts(law(), p_, list_, s_.time_step, contact_work_);
+  const PairContactTotals pairs =
+      compute_particle_contacts(law(), p_, list_, s_.time_step, contact_work_);
+  pair_contacts_ = pairs.touching;
+  contact_power_ = pairs.power;
   p_.fold_ghost_forces();
 }
 
@@ -197,6 +200,7 @@ void DemSystem::apply_wall_forces()
       apply_wall_contacts(law(), walls_, p_, s_.time_step, wall_contacts_, wall_partition_);
   wall_contact_count_ = count.contacts;
   wall_contacts_dropped_ += count.particles_over_limit;
+  wall_contacts_.for_each([&](const WallContactRecord& r) { contact_power_ += r.power; });
   if (loads_.empty())
     return;
   for (auto& l : loads_)
@@ -228,8 +232,9 @@ void DemSystem::record_sensors()
 {
   if (sensors_.empty())
     return;
-  const SensorContext c{time_,          s_.time_step,       p_, walls_, wall_contacts_,
-                        pair_contacts_, wall_contact_count_};
+  const SensorContext c{
+      time_,         s_.time_step, p_, walls_, wall_contacts_, pair_contacts_, wall_contact_count_,
+      contact_power_};
   for (auto& s : sensors_)
     s->record(c);
 }

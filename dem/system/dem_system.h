@@ -68,6 +68,15 @@ public:
   // (ParticleStore::max_wall_contacts); the extra contacts were left out.  Should stay 0.
   std::size_t wall_contacts_dropped() const { return wall_contacts_dropped_; }
   const WallContactList& wall_contacts() const { return wall_contacts_; }
+  // Of the last step, over all particle and wall contacts: sum of F . v_rel + M_r . omega_rel
+  // [W].  Its negative is the power the contacts store or dissipate, which an energy balance
+  // books contact by contact.
+  double contact_power() const { return contact_power_; }
+  // From the next step on, keep each touching pair's force (on the pair's first particle) by
+  // Verlet list entry: for a coarse-grained stress.  Costs a store per contact.
+  void keep_pair_forces(bool on) { contact_work_.keep_pair_forces = on; }
+  const std::vector<Vec3>& pair_forces() const { return contact_work_.pair_force; }
+  const VerletList& neighbours() const { return list_; }
   double kinetic_energy() const;
   // Elastic energy stored in all particle and wall contacts.
   double elastic_energy() const;
@@ -118,6 +127,7 @@ private:
   bool rebuild_requested_ = true;
   std::size_t removed_ = 0;
   std::size_t pair_contacts_ = 0;
+  double contact_power_ = 0.0;
   std::size_t wall_contact_count_ = 0;
   std::size_t wall_contacts_dropped_ = 0;
   std::size_t rebuilds_ = 0;

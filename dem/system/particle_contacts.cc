@@ -70,6 +70,7 @@ struct PairBlock
   LaneCoefficients c;
   double ht[3 * lanes], hr[3 * lanes]; // tangential and rolling history, in and out
   double f[3 * lanes], ti[3 * lanes], tj[3 * lanes];
+  double power[lanes]; // F . v_rel + M_r . omega_rel: the power the pair gives its particles
 };
 
 // The lane loop works on PlainVec3 (Eigen's types would keep it scalar); the particle store on
@@ -128,6 +129,7 @@ template <class Model, class Rolling>
   set_lane(b.ht, l, ht);
   set_lane(b.hr, l, hr);
   set_lane(b.f, l, r.force);
+  b.power[l] = r.force.dot(kin.v_rel) + r.rolling_torque.dot(wi - wj);
   set_lane(b.ti, l, r.rolling_torque - lever_i * nxt);
   set_lane(b.tj, l, -r.rolling_torque - lever_j * nxt);
 }
@@ -161,12 +163,18 @@ void gather(PairBlock& b, const ContactLaw& law, const ParticleStore& p, VerletL
   }
 }
 
-void scatter(const PairBlock& b, int count, int t, ParticleStore& p, VerletList& list,
-             ForceBuffers& buffers)
+// Returns the power the block's pairs give their particles.
+double scatter(const PairBlock& b, int count, int t, ParticleStore& p, VerletList& list,
+               ParticleContactWorkspace& work)
 {
+  ForceBuffers& buffers = work.buffers;
+  double power = 0.0;
   for (int l = 0; l < count; ++l) {
     const std::size_t i = b.i[l], j = b.j[l];
     const Vec3 f = lane_eigen(b.f, l);
+    power += b.power[l];
+    if (work.keep_pair_forces)
+      work.pair_force[b.k[l]] = f;
     p.force[i] += f;
     buffers.force(t, j, p) -= f;
     p.torque[i] += lane_eigen(b.ti, l);
@@ -174,15 +182,16 @@ void scatter(const PairBlock& b, int count, int t, ParticleStore& p, VerletList&
     list.tangential(b.k[l]) = lane_eigen(b.ht, l);
     list.rolling(b.k[l]) = lane_eigen(b.hr, l);
   }
+  return power;
 }
 
 // Thread t's rows in one pass: marks which listed pairs touch, forgets the history of pairs that
 // separated, and fills blocks with the touching ones, computing and scattering each block as it
-// fills; returns the number of touching pairs.
+// fills.
 template <class Model, class Rolling>
-std::size_t thread_contacts(const Model& model, const Rolling& rolling, const ContactLaw& law,
-                            ParticleStore& p, VerletList& list, double dt, int t,
-                            ForceBuffers& buffers)
+PairContactTotals thread_contacts(const Model& model, const Rolling& rolling, const ContactLaw& law,
+                                  ParticleStore& p, VerletList& list, double dt, int t,
+                                  ParticleContactWorkspace& work)
 {
   // Local raw pointers: the flags are bytes, which may alias anything, so through the containers
   // every base pointer would be reloaded for each pair.
@@ -192,13 +201,14 @@ std::size_t thread_contacts(const Model& model, const Rolling& rolling, const Co
   unsigned char* flag = list.touching_flags();
   PairBlock b;
   int filled = 0;
-  std::size_t n = 0;
+  PairContactTotals totals;
   const auto flush = [&](int count) {
     gather(b, law, p, list);
     compute_block(model, rolling, b, dt);
-    scatter(b, count, t, p, list, buffers);
+    totals.power += scatter(b, count, t, p, list, work);
+    totals.touching += static_cast<std::size_t>(count);
   };
-  for (std::size_t i = buffers.begin(t); i < buffers.end(t); ++i) {
+  for (std::size_t i = work.buffers.begin(t); i < work.buffers.end(t); ++i) {
     const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = radius[i];
     const std::size_t k_end = list.row_end(i);
     for (std::size_t k = list.row_begin(i); k < k_end; ++k) {
@@ -222,7 +232,6 @@ std::size_t thread_contacts(const Model& model, const Rolling& rolling, const Co
         list.clear(k);
       if (filled == lanes) {
         flush(lanes);
-        n += lanes;
         filled = 0;
       }
     }
@@ -237,37 +246,42 @@ std::size_t thread_contacts(const Model& model, const Rolling& rolling, const Co
         b.d[c * lanes + l] = b.d[c * lanes + filled - 1];
     }
     flush(filled);
-    n += static_cast<std::size_t>(filled);
   }
-  return n;
+  return totals;
 }
 
 template <class Model, class Rolling>
-std::size_t contact_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
-                         ParticleStore& p, VerletList& list, double dt,
-                         ParticleContactWorkspace& work)
+PairContactTotals contact_loop(const Model& model, const Rolling& rolling, const ContactLaw& law,
+                               ParticleStore& p, VerletList& list, double dt,
+                               ParticleContactWorkspace& work)
 {
   const std::size_t rows = list.n_rows();
   if (rows != p.n_owned())
     throw std::logic_error("compute_particle_contacts: the Verlet list is out of date");
   const int n_threads = threads_for(rows);
   work.buffers.setup(n_threads, list, p);
+  if (work.keep_pair_forces)
+    work.pair_force.assign(list.n_pairs(), Vec3::Zero());
   std::size_t touching = 0;
-#pragma omp parallel num_threads(n_threads) reduction(+ : touching)
+  double power = 0.0;
+#pragma omp parallel num_threads(n_threads) reduction(+ : touching, power)
   {
     const int t = omp_get_thread_num();
     work.buffers.start(t, p);
-    touching = thread_contacts(model, rolling, law, p, list, dt, t, work.buffers);
+    const PairContactTotals mine = thread_contacts(model, rolling, law, p, list, dt, t, work);
+    touching = mine.touching;
+    power = mine.power;
 #pragma omp barrier
     work.buffers.finish(t, p);
   }
-  return touching;
+  return {touching, power};
 }
 
 } // namespace
 
-std::size_t compute_particle_contacts(const ContactLaw& law, ParticleStore& p, VerletList& list,
-                                      double dt, ParticleContactWorkspace& work)
+PairContactTotals compute_particle_contacts(const ContactLaw& law, ParticleStore& p,
+                                            VerletList& list, double dt,
+                                            ParticleContactWorkspace& work)
 {
   return visit_contact_model(law.model, [&](const auto& model) {
     return visit_rolling_resistance(law.rolling, [&](const auto& rolling) {

@@ -167,6 +167,8 @@ WallContactCount wall_loop(const Model& model, const Rolling& rolling, const Con
                           kin, h.tangential, h.rolling, dt);
         w.particle = i;
         w.force = res.force;
+        w.wall_velocity = wall_velocity[s];
+        w.power = res.force.dot(kin.v_rel) + res.rolling_torque.dot(kin.omega_rel);
         set_surface_load(walls, w);
         out.push_back(w);
         p.force[i] += res.force;

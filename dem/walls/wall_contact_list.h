@@ -23,6 +23,10 @@ struct WallContactRecord
   // wall), and the compressive force it puts on the wall surface [N].
   Vec3 reference_point = Vec3::Zero();
   double normal_force = 0.0;
+  Vec3 wall_velocity = Vec3::Zero(); // of the wall surface at the contact point [m/s]
+  // F . v_rel + M_r . omega_rel [W]: the power the contact gives the particle beyond the wall's
+  // own F . wall_velocity; its negative is what the contact stores or dissipates.
+  double power = 0.0;
 };
 
 // The particle-wall contacts of one step, in particle order.  Each thread of the wall-contact

@@ -16,6 +16,7 @@ set(dem_tests
   system/run_control
   system/force_buffers
   system/wall_contacts
+  system/contact_power
   walls/triangle_mesh
   walls/mesh_contact
   walls/wall_kinematics

@@ -167,7 +167,8 @@ TEST(ParticleContacts, VectorisedLoopMatchesTheLawPairByPair)
         std::size_t touching = 0, separated = 0;
         for (int step = 0; step < 3; ++step) {
           touching =
-              compute_particle_contacts({*model, rolling.get(), table}, moving, list, dt, work);
+              compute_particle_contacts({*model, rolling.get(), table}, moving, list, dt, work)
+                  .touching;
           std::vector<Vec3> force(moving.size(), Vec3::Zero()), torque = force;
           std::size_t expected = 0;
           std::vector<Vec3> kernel_ht(ht.size()), kernel_hr(hr.size());
