@@ -10,6 +10,8 @@ add_library(beltsim_app STATIC
   parameters/belt_parameters.cc
   parameters/belt_pressure_field.cc
   parameters/calibration_parameters.cc
+  parameters/coupling_parameters.cc
+  parameters/fill_parameters.cc
   parameters/material_parameters.cc
   parameters/pad_parameters.cc
   parameters/rig_parameters.cc
@@ -18,8 +20,9 @@ add_library(beltsim_app STATIC
   parameters/trough_parameters.cc
   rig_command.cc
   shear_command.cc
+  span_command.cc
   theory_command.cc)
-target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_output nlohmann_json::nlohmann_json)
+target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_coupling beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 
 add_executable(beltsim main.cc)

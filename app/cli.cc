@@ -168,8 +168,11 @@ int run(const std::vector<std::string>& argv)
   summary["output_dir"] = context.output_dir.string();
   if (args.json)
     std::cout << summary.dump() << std::endl;
-  // An interrupted run has written what it measured, but scripts must not take it as complete.
-  return dem::InterruptGuard::requested() ? exit_interrupted : exit_success;
+  // An interrupted run has written what it measured, but scripts must not take it as complete;
+  // nor a run that did not reach its answer (a coupled span that did not converge).
+  if (dem::InterruptGuard::requested())
+    return exit_interrupted;
+  return summary.value("converged", true) ? exit_success : exit_runtime_failure;
 }
 
 } // namespace

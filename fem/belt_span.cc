@@ -587,6 +587,14 @@ Eigen::Vector3d BeltSpan::total_support_reaction() const
   return sum;
 }
 
+std::vector<double> BeltSpan::roll_forces() const
+{
+  const Impl& m = *impl_;
+  if (m.prm.supports != SupportModel::periodic_idlers)
+    throw std::logic_error("BeltSpan::roll_forces: the span has no idler rolls");
+  return m.supports.roll_forces(std::vector<double>(m.residual.begin(), m.residual.end()));
+}
+
 Eigen::Vector3d BeltSpan::total_applied_load() const
 {
   // Shape functions sum to one per component, so DoF loads add up to the force.

@@ -116,6 +116,9 @@ public:
 
   // Force of the supports on the belt, and the total applied load (SpanLoad + BeltLoads).
   Eigen::Vector3d total_support_reaction() const;
+  // Normal force of each idler roll on the belt: centre, left wing, right wing [N] (periodic
+  // idlers only).
+  std::vector<double> roll_forces() const;
   Eigen::Vector3d total_applied_load() const;
   std::size_t n_active_contacts() const;
 

@@ -178,6 +178,17 @@ Eigen::Vector3d IdlerSupports::total_reaction(const std::vector<double>& residua
   return sum;
 }
 
+std::vector<double> IdlerSupports::roll_forces(const std::vector<double>& residual) const
+{
+  std::vector<double> sum(rolls_.size(), 0.0);
+  for (const Node& node : nodes_) {
+    const std::vector<double> lambda = contact_forces(node, residual);
+    for (std::size_t k = 0; k < node.contacts.size(); ++k)
+      sum[node.contacts[k].roll] += lambda[k];
+  }
+  return sum;
+}
+
 std::size_t IdlerSupports::n_active_contacts() const
 {
   std::size_t n = 0;

@@ -68,6 +68,9 @@ public:
 
   // Sum of the support forces on the belt, over all nodes and the pin.
   Eigen::Vector3d total_reaction(const std::vector<double>& residual) const;
+  // Normal force of each roll on the belt (> 0 pushing it up), in the order of the roll lines:
+  // centre, left wing, right wing [N].
+  std::vector<double> roll_forces(const std::vector<double>& residual) const;
 
   std::size_t n_nodes() const { return nodes_.size(); }
   std::size_t n_active_contacts() const;

@@ -2,6 +2,7 @@
 
 #include "app/case_parameters.h"
 #include "app/input_error.h"
+#include "app/parameters/fill_parameters.h"
 
 #include <filesystem>
 #include <stdexcept>
@@ -32,23 +33,7 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
                     "table; a path relative to the working directory.");
   prm.leave_subsection();
 
-  prm.enter_subsection("fill");
-  prm.declare_entry("method", "pour", dealii::Patterns::Selection("pour|lattice"),
-                    "pour: random non-overlapping positions up to the pour height, raining into "
-                    "the trough (the paper's poured fill; LIGGGHTS insert/pack); lattice: a "
-                    "jittered cubic lattice below overfill x the target surface.");
-  declare_quantity(prm, "pour height", "0.25", Double(0.01, 10), "m",
-                   "pour: particles are generated between the base and this height.");
-  declare_quantity(prm, "pour solid fraction", "0.4", Double(0.01, 0.6), "-",
-                   "pour: solid fraction aimed at (random insertion jams near 0.38).");
-  declare_quantity(prm, "overfill", "1.5", Double(1, 5), "-",
-                   "lattice: particles are generated below this multiple of the target surface "
-                   "height.");
-  declare_quantity(prm, "settle time", "0.5", Double(0, 100), "s",
-                   "Settling after generation, sides at the mean angle.");
-  declare_quantity(prm, "resettle time", "0.3", Double(0, 100), "s",
-                   "Settling after the surface has been shaped.");
-  prm.leave_subsection();
+  FillParameters::declare(prm);
 
   prm.enter_subsection("measurement");
   declare_quantity(prm, "cycles", "10", Integer(1, 100000), "-", "Oscillation cycles to run.");
@@ -96,15 +81,7 @@ void RigParameters::parse(dealii::ParameterHandler& prm, const trough::TroughSec
   const bool table = prm.get("motion") == "table";
   prm.leave_subsection();
 
-  prm.enter_subsection("fill");
-  settings.fill.method =
-      prm.get("method") == "pour" ? rig::FillMethod::pour : rig::FillMethod::lattice;
-  settings.fill.pour_height = prm.get_double("pour height");
-  settings.fill.pour_fraction = prm.get_double("pour solid fraction");
-  settings.fill.overfill = prm.get_double("overfill");
-  settings.fill.settle_time = prm.get_double("settle time");
-  settings.fill.resettle_time = prm.get_double("resettle time");
-  prm.leave_subsection();
+  settings.fill = FillParameters::parse(prm);
 
   rig::MeasurementSettings& m = settings.measurement;
   prm.enter_subsection("measurement");

@@ -1,0 +1,77 @@
+#pragma once
+// What the bulk solid does to the running belt, accumulated over a measuring window: the force on
+// every FE surface vertex (in the lab frame, where the FE solves), the wing pressure along the
+// span and up each wing, the power the belt puts into the material and the power the contacts
+// absorb.  A DEM sensor: it reads the belt's wall contacts after every step.
+
+#include "coupling/belt_wave_motion.h"
+#include "dem/sensors/sensor.h"
+#include "fem/belt_loads.h"
+#include "trough/trough_section.h"
+
+#include <array>
+#include <vector>
+
+namespace beltsim::coupling {
+
+struct WingBins
+{
+  std::size_t along = 20;     // bins over the span [-]
+  double across_width = 0.01; // bin width up each wing from the junction [m]
+  double across_length = 0.2; // bins cover this far up the wing [m]
+};
+
+// Window means (the sampler's integrals divided by the window's duration).
+struct BeltLoadWindow
+{
+  double duration = 0.0; // [s]
+  fem::BeltLoads loads;  // mean force of the material on each FE surface vertex [N]
+  std::array<std::vector<double>, 2> wing_pressure; // [wing][along * n_across + across] [Pa]
+  double belt_power = 0.0;                          // mean sum of F . v_wall over belt contacts [W]
+  double absorbed_power = 0.0;              // mean power all contacts store or dissipate [W]
+  dem::Vec3 belt_force = dem::Vec3::Zero(); // mean total force of the material on the belt [N]
+};
+
+// The means over the part of `whole` that came after `part` (a window's second half).
+BeltLoadWindow remainder(const BeltLoadWindow& whole, const BeltLoadWindow& part);
+
+class BeltLoadSampler final : public dem::Sensor
+{
+public:
+  // `top_face`: the trough on the belt's top face in DEM coordinates; `fe` the FE surface the
+  // loads go to (its last row the first's periodic twin).
+  BeltLoadSampler(const BeltWall& wall, const BeltWaveMotion& motion, int belt_wall_id,
+                  const trough::TroughSection& top_face, const fem::BeltSurface& fe,
+                  const WingBins& bins);
+
+  // Starts a new window at t.
+  void reset(double t);
+  BeltLoadWindow window() const;
+  const WingBins& bins() const { return bins_; }
+  std::size_t across_bins() const { return n_across_; }
+
+  std::string name() const override { return "belt loads"; }
+  void record(const dem::SensorContext& c) override;
+  std::vector<const dem::TimeSeries*> series() const override { return {}; }
+  void write_state(dem::OutputArchive& out) const override;
+  void read_state(dem::InputArchive& in) override;
+
+private:
+  // Lab-frame distance of a reference point up a wing from its junction, or < 0 off the wings.
+  double up_wing(const dem::Vec3& reference_point, int& wing) const;
+
+  const BeltWall& wall_;
+  const BeltWaveMotion& motion_;
+  int wall_id_;
+  trough::TroughSection top_;
+  std::size_t fe_columns_, fe_rows_;
+  WingBins bins_;
+  std::size_t n_across_;
+  double start_ = 0.0, duration_ = 0.0;
+  std::vector<dem::Vec3> impulse_;          // per FE vertex [N s]
+  std::array<std::vector<double>, 2> wing_; // normal impulse per bin [N s]
+  double belt_work_ = 0.0, absorbed_work_ = 0.0;
+  dem::Vec3 belt_impulse_ = dem::Vec3::Zero();
+};
+
+} // namespace beltsim::coupling

@@ -1,0 +1,387 @@
+#include "coupling/span_simulation.h"
+
+#include "rig/rig_geometry.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+
+namespace beltsim::coupling {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double rms(const std::vector<Eigen::Vector3d>& f)
+{
+  double sum = 0.0;
+  for (const auto& v : f)
+    sum += v.squaredNorm();
+  return f.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(f.size()));
+}
+
+double rms_difference(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
+{
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    sum += (a[k] - b.at(k)).squaredNorm();
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+// Resultant force per measuring bin along the span and per panel: the load measure of the
+// convergence test.  Single vertex forces are far noisier than what the belt responds to.
+std::vector<Eigen::Vector3d> binned(const std::vector<Eigen::Vector3d>& forces,
+                                    const fem::BeltSurface& fe, const trough::TroughSection& top,
+                                    std::size_t bins)
+{
+  std::vector<Eigen::Vector3d> out(3 * bins, Eigen::Vector3d::Zero());
+  const std::size_t rows = fe.n_along - 1, cols = fe.n_across;
+  const double junction = 0.5 * top.centre_width;
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < cols; ++j) {
+      const double y = fe.positions[i * cols + j].y();
+      const std::size_t panel = y < -junction ? 0 : (y > junction ? 2 : 1);
+      out[3 * (i * bins / rows) + panel] += forces[i * cols + j];
+    }
+  return out;
+}
+
+// A change is judged net of what window noise alone would have made of it.
+double net_of_noise(double change, double noise)
+{
+  return std::sqrt(std::max(0.0, change * change - noise * noise));
+}
+
+// The trough on the belt's top face: h/2 above the mid-surface, so its fold lines lie
+// (h/2) tan(beta/2) nearer the centre, and the wing reaches as much further up.
+trough::TroughSection top_face_section(const SpanSettings& s)
+{
+  trough::TroughSection t = s.belt.trough;
+  const double shift = 0.5 * s.belt.material.thickness * std::tan(0.5 * t.wing_angle);
+  t.centre_width -= 2.0 * shift;
+  t.wing_length += shift;
+  t.length = s.belt.trough.length * s.spans;
+  return t;
+}
+
+dem::DemSettings span_dem_settings(dem::DemSettings d, const SpanSettings& s)
+{
+  const trough::TroughSection t = top_face_section(s);
+  // Particles over a wing edge fall out of this box and are counted as lost.
+  const double y = t.top_half_width() + 0.02;
+  d.periodic_x = true;
+  d.domain_lower = dem::Vec3(0.0, -y, -0.3);
+  d.domain_upper = dem::Vec3(t.length, y, std::max(1.0, 2.0 * s.fill.pour_height));
+  return d;
+}
+
+} // namespace
+
+SpanSimulation::SpanSimulation(const SpanSettings& s, const dem::DemSettings& dem,
+                               const dem::MaterialTable& materials,
+                               const dem::SizeDistribution& sizes, std::ostream* progress)
+    : s_(s), dem_(span_dem_settings(dem, s), materials), sizes_(sizes), top_(top_face_section(s)),
+      run_(dem_, progress, "span")
+{
+  if (s_.spans < 1)
+    throw std::invalid_argument("span/spans must be at least 1");
+  // The DEM is the material load; the FE adds only the belt's own weight.
+  s_.belt.load = fem::SpanLoad{};
+  belt_ = std::make_unique<fem::BeltSpan>(s_.belt);
+  results_.empty_roll_forces = belt_->roll_forces();
+  reference_ = belt_->reference_surface();
+  const double a = s_.belt.trough.length;
+  const double row = a / static_cast<double>(reference_.n_along - 1);
+  const int overhang =
+      static_cast<int>(std::ceil((sizes.max_diameter() + dem_.settings().skin) / row)) + 1;
+  wall_ = std::make_unique<BeltWall>(reference_, a, s_.spans, overhang,
+                                     -0.5 * s_.belt.material.thickness);
+  belt_wall_ = dem_.walls().add_mesh(wall_->mesh(1));
+  auto motion = std::make_unique<BeltWaveMotion>(
+      *wall_, s_.coupling.frame, PeriodicBeltField(reference_.n_along - 1, reference_.n_across, a));
+  motion_ = motion.get();
+  dem_.walls().set_motion(belt_wall_, std::move(motion));
+  sampler_ = &dem_.add_sensor(
+      std::make_unique<BeltLoadSampler>(*wall_, *motion_, belt_wall_, top_, reference_, s_.bins));
+  std::vector<StressProbe> probes;
+  for (trough::Panel wing : trough::both_wings) {
+    const Eigen::Vector2d p =
+        top_.point_on_wing(wing, s_.probe_height * top_.loaded_wing_length) +
+        3.0 * s_.stress_width * trough::TroughSection::inward_normal(wing, top_.wing_angle);
+    probes.push_back({p.x(), p.y()});
+  }
+  stress_ = std::make_unique<CoarseGrainedStress>(probes, s_.bins.along, a, s_.stress_width);
+  stress_first_ = std::make_unique<CoarseGrainedStress>(*stress_);
+  stress_second_ = std::make_unique<CoarseGrainedStress>(*stress_);
+}
+
+double SpanSimulation::transit_time() const
+{
+  return s_.belt.trough.length / s_.belt.operation.speed;
+}
+
+long SpanSimulation::window_steps() const
+{
+  const long block = std::max(1L, s_.stress_sample_steps);
+  const double steps = s_.coupling.window_transits * transit_time() / dem_.settings().time_step;
+  return std::max(2L, static_cast<long>(std::ceil(steps / (2.0 * block)))) * block * 2;
+}
+
+bool SpanSimulation::fill()
+{
+  rig::RigGeometry g;
+  g.trough = top_;
+  g.periodic = true;
+  run_.set_stage("fill");
+  results_.fill = rig::fill_rig(dem_, g, sizes_, 0, s_.fill,
+                                [this](long steps) { return run_.advance(steps); });
+  return !run_.interrupted();
+}
+
+PeriodicBeltField SpanSimulation::solve(const fem::BeltLoads& loads)
+{
+  belt_->solve(loads);
+  return PeriodicBeltField::from_surfaces(belt_->surface(), reference_, s_.belt.trough.length);
+}
+
+bool SpanSimulation::run_window(Window& w)
+{
+  const long steps = window_steps(), block = std::max(1L, s_.stress_sample_steps);
+  const bool staggered = s_.coupling.mode == CouplingMode::staggered;
+  const long chunk = std::max(block, (s_.coupling.stagger_steps / block) * block);
+  const auto t0 = std::chrono::steady_clock::now();
+  double fe = 0.0;
+  sampler_->reset(dem_.time());
+  stress_first_->reset();
+  stress_second_->reset();
+  BeltLoadWindow chunk_start = sampler_->window();
+  for (long done = 0; done < steps; done += block) {
+    if (!run_.advance(block - 1))
+      return false;
+    dem_.keep_pair_forces(true);
+    const bool ok = run_.advance(1);
+    dem_.keep_pair_forces(false);
+    if (!ok)
+      return false;
+    (done < steps / 2 ? *stress_first_ : *stress_second_).sample(dem_, *motion_);
+    if (done + block == steps / 2)
+      w.first_half = sampler_->window();
+    if (staggered && (done + block) % chunk == 0) {
+      // Quasi-static FE solve under the loads of the last chunk, blended in over the next.
+      const BeltLoadWindow now = sampler_->window();
+      const BeltLoadWindow last = chunk_start.duration > 0.0 ? remainder(now, chunk_start) : now;
+      chunk_start = now;
+      const auto t_fe = std::chrono::steady_clock::now();
+      PeriodicBeltField u = solve(last.loads);
+      const PeriodicBeltField current = motion_->shape(dem_.time());
+      motion_->blend_to(dem_.time(), chunk * dem_.settings().time_step,
+                        current.blended(u, s_.coupling.relaxation));
+      fe += seconds_since(t_fe);
+    }
+  }
+  w.whole = sampler_->window();
+  w.second_half = remainder(w.whole, w.first_half);
+  stress_->reset();
+  stress_->merge(*stress_first_);
+  stress_->merge(*stress_second_);
+  w.dem_seconds = seconds_since(t0) - fe;
+  results_.fe_seconds += fe;
+  return true;
+}
+
+void SpanSimulation::measure(const Window& w)
+{
+  SpanProfiles& p = results_.profiles;
+  const std::size_t n = s_.bins.along, m = sampler_->across_bins();
+  const double a = s_.belt.trough.length, ds = s_.bins.across_width;
+  p.x.resize(n);
+  for (std::size_t b = 0; b < n; ++b)
+    p.x[b] = (b + 0.5) * a / static_cast<double>(n);
+  p.pressure_across.resize(m);
+  for (std::size_t k = 0; k < m; ++k)
+    p.pressure_across[k] = (k + 0.5) * ds;
+  // Mean of the bins whose centres lie in [lo, hi) up the wing.
+  const auto band = [&](const std::vector<double>& map, std::size_t b, double lo, double hi) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < m; ++k)
+      if (p.pressure_across[k] >= lo && p.pressure_across[k] < hi) {
+        sum += map[b * m + k];
+        ++count;
+      }
+    return count > 0 ? sum / count : 0.0;
+  };
+  for (int s = 0; s < 2; ++s) {
+    p.wing_pressure_map[s] = w.whole.wing_pressure[s];
+    p.wing_pressure[s].resize(n);
+    p.bottom_pad[s].resize(n);
+    p.top_pad[s].resize(n);
+    p.lateral_ratio[s].resize(n);
+    for (std::size_t b = 0; b < n; ++b) {
+      p.wing_pressure[s][b] = band(w.whole.wing_pressure[s], b, 0.0, top_.loaded_wing_length);
+      p.bottom_pad[s][b] =
+          band(w.whole.wing_pressure[s], b, s_.bottom_pad, s_.bottom_pad + s_.pad_length);
+      p.top_pad[s][b] = band(w.whole.wing_pressure[s], b, s_.top_pad, s_.top_pad + s_.pad_length);
+      p.lateral_ratio[s][b] = stress_->lateral_ratio(static_cast<std::size_t>(s), b);
+    }
+  }
+  p.rigid_lateral_ratio = rigid_k_;
+  // Pooled over the bins: the standard error of one bin's window mean, half the rms difference
+  // of its two half-window means.
+  for (int sw = 0; sw < 2; ++sw) {
+    double dp = 0.0, dk = 0.0;
+    for (std::size_t b = 0; b < n; ++b) {
+      const double p1 = band(w.first_half.wing_pressure[sw], b, 0.0, top_.loaded_wing_length);
+      const double p2 = band(w.second_half.wing_pressure[sw], b, 0.0, top_.loaded_wing_length);
+      const double k1 = stress_first_->lateral_ratio(static_cast<std::size_t>(sw), b);
+      const double k2 = stress_second_->lateral_ratio(static_cast<std::size_t>(sw), b);
+      dp += (p1 - p2) * (p1 - p2);
+      dk += (k1 - k2) * (k1 - k2);
+    }
+    p.wing_pressure_error[sw] = 0.5 * std::sqrt(dp / static_cast<double>(n));
+    p.lateral_ratio_error[sw] = 0.5 * std::sqrt(dk / static_cast<double>(n));
+  }
+
+  const double v = s_.belt.operation.speed;
+  const PeriodicBeltField shape = motion_->shape(dem_.time());
+  // Momentum: the material's load against the belt's direction of motion along the sag.
+  double momentum = 0.0;
+  const std::size_t cols = reference_.n_across;
+  for (std::size_t i = 0; i < shape.rows(); ++i)
+    for (std::size_t j = 0; j < cols; ++j) {
+      const double x = i * shape.row_spacing();
+      const Eigen::Vector3d t = (Eigen::Vector3d::UnitX() + shape.x_derivative(x, j)).normalized();
+      momentum -= w.whole.loads.forces[i * cols + j].dot(t);
+    }
+  results_.flexure_energy = w.whole.belt_power / v;
+  results_.flexure_momentum = momentum;
+  results_.dissipation = w.whole.absorbed_power / v;
+  results_.net_longitudinal_force = w.whole.belt_force.x();
+  results_.belt_vertical_load = -w.whole.belt_force.z();
+  const dem::ParticleStore& particles = dem_.particles();
+  double mass = 0.0;
+  for (std::size_t i = 0; i < particles.n_owned(); ++i)
+    mass += particles.mass[i];
+  results_.material_weight = mass * -dem_.settings().gravity.z();
+}
+
+bool SpanSimulation::run()
+{
+  const auto t_start = std::chrono::steady_clock::now();
+  if (!fill())
+    return false;
+  const std::size_t after_fill = dem_.removed_particles();
+  // Ramp the belt up to speed, then let the flow over the idlers settle for half a transit.
+  run_.set_stage("speed ramp");
+  motion_->ramp_speed(dem_.time(), s_.speed_ramp_time, s_.belt.operation.speed);
+  if (!run_.advance_to(dem_.time() + s_.speed_ramp_time + 0.5 * transit_time()))
+    return false;
+
+  const CouplingSettings& c = s_.coupling;
+  const bool coupled = c.mode != CouplingMode::rigid;
+  AitkenRelaxation aitken(c.relaxation);
+  PeriodicBeltField current = motion_->shape(dem_.time());
+  std::vector<Eigen::Vector3d> last_loads;
+  bool interrupted = false;
+  for (int k = 1; k <= c.max_iterations; ++k) {
+    run_.set_stage("iteration " + std::to_string(k));
+    Window w;
+    if (!run_window(w)) {
+      interrupted = true;
+      break;
+    }
+    IterationRecord rec;
+    rec.iteration = k;
+    rec.dem_seconds = w.dem_seconds;
+    rec.midspan_sag = -current.value(0.5 * s_.belt.trough.length, reference_.n_across / 2).z();
+    if (k == 1)
+      for (std::size_t sw = 0; sw < 2; ++sw) {
+        double sum = 0.0;
+        for (std::size_t b = 0; b < s_.bins.along; ++b)
+          sum += stress_->lateral_ratio(sw, b);
+        rigid_k_[sw] = sum / static_cast<double>(s_.bins.along);
+      }
+    measure(w);
+    results_.iterations = k;
+    const auto bin_loads = [&](const BeltLoadWindow& lw) {
+      return binned(lw.loads.forces, reference_, top_, s_.bins.along);
+    };
+    const std::vector<Eigen::Vector3d> loads = bin_loads(w.whole);
+    const double load_scale = std::max(rms(loads), 1e-30);
+    // The window mean's noise is half the rms difference of its halves; two windows differ by
+    // sqrt(2) of it from noise alone.
+    rec.load_noise = std::sqrt(2.0) * 0.5 *
+                     rms_difference(bin_loads(w.first_half), bin_loads(w.second_half)) / load_scale;
+    rec.load_change = last_loads.empty() ? 1.0 : rms_difference(loads, last_loads) / load_scale;
+    last_loads = loads;
+    bool converged = k > 1 && net_of_noise(rec.load_change, rec.load_noise) < c.tolerance;
+    if (coupled) {
+      const auto t_fe = std::chrono::steady_clock::now();
+      const PeriodicBeltField u1 = solve(w.first_half.loads), u2 = solve(w.second_half.loads);
+      const PeriodicBeltField u = solve(w.whole.loads);
+      rec.fe_seconds = seconds_since(t_fe);
+      results_.fe_seconds += rec.fe_seconds;
+      const double scale = std::max(u.rms(), 1e-30);
+      rec.displacement_change = u.rms_difference(current) / scale;
+      rec.displacement_noise = std::sqrt(2.0) * 0.5 * u1.rms_difference(u2) / scale;
+      converged =
+          converged && net_of_noise(rec.displacement_change, rec.displacement_noise) < c.tolerance;
+      if (c.mode == CouplingMode::staggered) {
+        rec.relaxation = c.relaxation;
+      } else if (!converged) {
+        std::vector<double> r = u.flat(), x = current.flat();
+        for (std::size_t i = 0; i < r.size(); ++i)
+          r[i] -= x[i];
+        current.set_flat(aitken.step(x, r));
+        rec.relaxation = aitken.factor();
+      }
+    }
+    results_.history.push_back(rec);
+    if (run_.interrupted())
+      break;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "span: iteration %d: displacement %.4f (noise %.4f), load %.4f (noise %.4f), "
+                  "relaxation %.3f, mid-span sag %.3f mm, DEM %.1f s, FE %.2f s\n",
+                  k, rec.displacement_change, rec.displacement_noise, rec.load_change,
+                  rec.load_noise, rec.relaxation, rec.midspan_sag * 1e3, rec.dem_seconds,
+                  rec.fe_seconds);
+    std::fputs(line, stderr);
+    if (converged) {
+      results_.converged = true;
+      break;
+    }
+    if (c.mode == CouplingMode::steady && k < c.max_iterations) {
+      run_.set_stage("blend " + std::to_string(k));
+      motion_->blend_to(dem_.time(), c.ramp_time, current);
+      const auto t_blend = std::chrono::steady_clock::now();
+      if (!run_.advance_to(dem_.time() + c.ramp_time)) {
+        interrupted = true;
+        break;
+      }
+      results_.dem_seconds += seconds_since(t_blend);
+    }
+  }
+  if (coupled)
+    results_.roll_forces = belt_->roll_forces();
+  const fem::BeltProfiles fe = belt_->profiles(4 * static_cast<unsigned int>(s_.bins.along) + 1);
+  results_.profiles.belt_x = fe.x;
+  results_.profiles.centre_sag = fe.centre_sag;
+  results_.profiles.wing_rotation = fe.wing_rotation;
+  if (!coupled) { // the belt kept its idler shape
+    std::fill(results_.profiles.centre_sag.begin(), results_.profiles.centre_sag.end(), 0.0);
+    std::fill(results_.profiles.wing_rotation.begin(), results_.profiles.wing_rotation.end(), 0.0);
+  }
+  results_.particles_lost = dem_.removed_particles() - after_fill;
+  for (const IterationRecord& r : results_.history)
+    results_.dem_seconds += r.dem_seconds;
+  results_.coupling_seconds = seconds_since(t_start);
+  return !interrupted;
+}
+
+} // namespace beltsim::coupling

@@ -1,0 +1,158 @@
+#pragma once
+// One or more idler spans of the running, troughed belt carrying a bulk solid: the deal.II FE belt
+// and the DEM two-way coupled.  The scene: the FE belt's top face as the DEM's belt wall (a
+// BeltWaveMotion), the fill, the speed ramp and the sensors; the coupling loop alternates DEM
+// windows with FE solves until the belt shape and its load stop changing beyond their noise.
+
+#include "coupling/aitken_relaxation.h"
+#include "coupling/belt_load_sampler.h"
+#include "coupling/belt_wall.h"
+#include "coupling/belt_wave_motion.h"
+#include "coupling/coarse_grained_stress.h"
+#include "dem/particles/size_distribution.h"
+#include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
+#include "fem/belt_span.h"
+#include "rig/rig_fill.h"
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace beltsim::coupling {
+
+enum class CouplingMode
+{
+  steady,    // DEM windows of whole transits, FE solve, Aitken relaxation, blend
+  staggered, // an FE solve every few DEM steps with the loads of those steps
+  rigid      // no FE: the belt keeps its idler shape along the whole span (the control)
+};
+
+struct CouplingSettings
+{
+  CouplingMode mode = CouplingMode::steady;
+  Frame frame = Frame::belt;
+  double window_transits = 1.0; // DEM window per iteration, in transits a / v [-]
+  double relaxation = 0.5;      // Aitken's first factor [-]
+  double ramp_time = 0.05;      // a new shape blends into the DEM belt over this [s]
+  double tolerance = 0.02;      // on the relative changes of belt displacement and load [-]
+  int max_iterations = 8;
+  long stagger_steps = 500; // staggered: DEM steps per FE solve
+};
+
+struct SpanSettings
+{
+  fem::BeltSpanParameters belt; // belt.trough.length is the idler spacing a
+  int spans = 1;                // idler spans in the periodic DEM box
+  CouplingSettings coupling;
+  rig::FillSettings fill;
+  double speed_ramp_time = 0.2; // the belt speed rises from 0 to v over this after the fill [s]
+  WingBins bins;
+  double stress_width = 0.005;   // coarse-graining kernel's standard deviation [m]
+  double probe_height = 0.5;     // K probes this fraction of the loaded wing length up [-]
+  long stress_sample_steps = 20; // DEM steps between stress samples
+  double bottom_pad = 0.005, top_pad = 0.065, pad_length = 0.055; // pad means up each wing [m]
+};
+
+// One coupling iteration, as printed and written to the history.
+struct IterationRecord
+{
+  int iteration = 0;
+  double displacement_change = 0.0; // |u_FE - u_DEM| / |u_FE| of this window's FE solve [-]
+  double load_change = 0.0;         // |L_k - L_(k-1)| / |L_k| [-]
+  double displacement_noise = 0.0;  // the same changes expected from window noise alone [-]
+  double load_noise = 0.0;
+  double relaxation = 0.0;
+  double midspan_sag = 0.0; // of the shape the DEM ran on [m]
+  double dem_seconds = 0.0, fe_seconds = 0.0;
+};
+
+// Along-span profiles of the converged (or last) window, bins of a / n.
+struct SpanProfiles
+{
+  std::vector<double> x;                                  // bin centres [m]
+  std::array<std::vector<double>, 2> wing_pressure;       // mean over the loaded length [Pa]
+  std::array<std::vector<double>, 2> bottom_pad, top_pad; // pad-sized means [Pa]
+  std::array<std::vector<double>, 2> lateral_ratio;       // K at each wing's probe [-]
+  std::array<double, 2> rigid_lateral_ratio{};            // K of the rigid window, span mean [-]
+  // Standard errors of one bin's value from the window's two halves (pooled over the bins).
+  std::array<double, 2> wing_pressure_error{}, lateral_ratio_error{};
+  std::vector<double> pressure_across;                    // bin centres up the wing [m]
+  std::array<std::vector<double>, 2> wing_pressure_map;   // [along * across] [Pa]
+  std::vector<double> belt_x, centre_sag, wing_rotation;  // FE [m, m, rad]
+};
+
+struct SpanResults
+{
+  bool converged = false;
+  int iterations = 0;
+  std::vector<IterationRecord> history;
+  SpanProfiles profiles;
+  rig::FillReport fill;                  // fill.lost: spilled over the wing edges while filling
+  double material_weight = 0.0;          // m g of the particles on the belt [N]
+  double belt_vertical_load = 0.0;       // mean vertical force of the material on the belt [N]
+  double flexure_energy = 0.0;           // mean belt power / v, per DEM box [N]
+  double flexure_momentum = 0.0;         // -sum f . t over the FE vertices, per DEM box [N]
+  double dissipation = 0.0;              // mean power the contacts absorb / v [N]
+  double net_longitudinal_force = 0.0;   // mean x-force of the material on the belt [N]
+  std::vector<double> roll_forces;       // loaded: centre, left, right [N]
+  std::vector<double> empty_roll_forces; // the empty belt's
+  std::size_t particles_lost = 0;        // left the belt after the fill
+  double dem_seconds = 0.0, fe_seconds = 0.0, coupling_seconds = 0.0;
+};
+
+class SpanSimulation
+{
+public:
+  SpanSimulation(const SpanSettings& s, const dem::DemSettings& dem,
+                 const dem::MaterialTable& materials, const dem::SizeDistribution& sizes,
+                 std::ostream* progress);
+
+  // Fill, speed ramp and coupling iterations; false if Ctrl-C stopped it (the results then
+  // describe the last complete window).
+  bool run();
+  const SpanResults& results() const { return results_; }
+
+  dem::DemSystem& dem() { return dem_; }
+  const dem::DemSystem& dem() const { return dem_; }
+  const fem::BeltSpan& belt() const { return *belt_; }
+  const BeltWaveMotion& motion() const { return *motion_; }
+  const SpanSettings& settings() const { return s_; }
+  // The trough on the belt's top face in DEM coordinates: the fill's and the bins' datum.
+  const trough::TroughSection& top_face() const { return top_; }
+  // Transit time a / v [s] and the DEM steps of one window.
+  double transit_time() const;
+  long window_steps() const;
+
+private:
+  struct Window
+  {
+    BeltLoadWindow whole, first_half, second_half;
+    double dem_seconds = 0.0;
+  };
+  bool fill();
+  bool run_window(Window& w);
+  // FE solve under the self-weight and the loads; returns the lab-frame shape.
+  PeriodicBeltField solve(const fem::BeltLoads& loads);
+  void measure(const Window& w);
+
+  SpanSettings s_;
+  dem::DemSystem dem_;
+  const dem::SizeDistribution& sizes_;
+  std::unique_ptr<fem::BeltSpan> belt_;
+  fem::BeltSurface reference_;
+  trough::TroughSection top_;
+  std::unique_ptr<BeltWall> wall_;
+  BeltWaveMotion* motion_ = nullptr;
+  BeltLoadSampler* sampler_ = nullptr;
+  // The window's first and second half, and both: their difference is the window's noise.
+  std::unique_ptr<CoarseGrainedStress> stress_first_, stress_second_, stress_;
+  int belt_wall_ = -1;
+  dem::RunControl run_;
+  SpanResults results_;
+  std::array<double, 2> rigid_k_{};
+};
+
+} // namespace beltsim::coupling

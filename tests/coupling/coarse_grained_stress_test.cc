@@ -1,0 +1,64 @@
+// The coarse-grained contact stress of a regular packing against the lattice's exact stress.
+#include "../dem/dem_test_scene.h"
+#include "coupling/coarse_grained_stress.h"
+
+#include <gtest/gtest.h>
+
+namespace beltsim::coupling {
+
+// A simple cubic lattice of spheres, overlapping by different amounts along y and z, in a box
+// periodic along x: each contact force f_y (f_z) acts over a lattice cell's face, so
+// sigma_yy = f_y / (d_x d_z) and sigma_zz = f_z / (d_x d_y) exactly, away from the lattice's
+// edges.  The kernel then has to integrate to one over the cross-section and the bin.
+TEST(CoarseGrainedStress, EqualsTheStressOfAUniformlyCompressedLattice)
+{
+  const double r = 0.005, dx = 2 * r - 1e-5, dy = 2 * r - 4e-5, dz = 2 * r - 1e-4;
+  const int nx = 40, ny = 15, nz = 15;
+  dem::DemSettings s = dem::test::quiet_settings(1e-7);
+  s.periodic_x = true;
+  s.domain_lower = dem::Vec3(0, -1, -1);
+  s.domain_upper = dem::Vec3(nx * dx, 1, 1);
+  s.skin = 1e-4;
+  dem::DemSystem dem(s, dem::test::single_material(dem::test::pair_properties(0.5, 0.5)));
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        dem.add_particle(dem::Vec3((i + 0.5) * dx, (j - ny / 2) * dy, (k - nz / 2) * dz), r, 0);
+  dem.keep_pair_forces(true);
+  dem.step();
+  // The DEM's own pair forces along y and z, on a particle in the middle.
+  double fy = 0.0, fz = 0.0;
+  const dem::VerletList& list = dem.neighbours();
+  for (std::size_t i = 0; i < list.n_rows(); ++i)
+    for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+      fy = std::max(fy, std::abs(dem.pair_forces()[k].y()));
+      fz = std::max(fz, std::abs(dem.pair_forces()[k].z()));
+    }
+  ASSERT_GT(fz, fy);
+
+  // A kernel narrower than the lattice spacing d would alias the lattice: its k = 2 pi / d
+  // harmonic survives by exp(-2 pi^2 w^2 / d^2), 0.1 % at w = 0.6 d.
+  const double period = nx * dx, width = 0.006;
+  const BeltWall wall = [&] {
+    fem::BeltSurface surface;
+    surface.n_along = 6;
+    surface.n_across = 2;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 2; ++j)
+        surface.positions.emplace_back(period * i / 5.0, j - 0.5, -1.0);
+    return BeltWall(surface, period, 1, 1, 0.0);
+  }();
+  const BeltWaveMotion motion(wall, Frame::lab, PeriodicBeltField(5, 2, period));
+  CoarseGrainedStress stress({{0.0, 0.0}, {0.3 * ny * dy, 0.0}}, 4, period, width);
+  stress.sample(dem, motion);
+  // Only a lattice of equal spheres at rest: the contact part is the whole stress.
+  for (std::size_t b = 0; b < 4; ++b) {
+    const dem::Mat3 sigma = stress.mean(0, b);
+    EXPECT_NEAR(sigma(1, 1), fy / (dx * dz), 0.01 * fy / (dx * dz)) << b;
+    EXPECT_NEAR(sigma(2, 2), fz / (dx * dy), 0.01 * fz / (dx * dy)) << b;
+    EXPECT_NEAR(sigma(1, 2), 0.0, 1e-6 * fz / (dx * dy));
+    EXPECT_NEAR(stress.lateral_ratio(0, b), (fy * dy) / (fz * dz), 0.02 * fy / fz);
+  }
+}
+
+} // namespace beltsim::coupling
