@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 
 namespace beltsim::app {
 namespace {
@@ -137,7 +139,26 @@ nlohmann::json SpanCommand::run(const RunContext& context)
   std::cerr << "span: " << material_.name << ", a = " << s.belt.trough.length << " m x " << s.spans
             << ", v = " << s.belt.operation.speed << " m/s, T = " << s.belt.operation.tension
             << " N, " << threads_ << " threads, window " << sim.window_steps() << " steps\n";
+  const auto write_restart = [&sim, dir = context.output_dir] {
+    std::ostringstream state(std::ios::binary);
+    sim.write_restart(state);
+    output::write_file_atomically(dir / "restart.bin", state.str());
+  };
+  if (!coupling_.restart_file.empty()) {
+    std::ifstream in(coupling_.restart_file, std::ios::binary);
+    if (!in)
+      throw InputError("restart/file: cannot open '" + coupling_.restart_file + "'");
+    sim.read_restart(in);
+    std::cerr << "span: continuing from " << coupling_.restart_file << " at iteration "
+              << sim.results().iterations + 1 << "\n";
+  }
+  sim.set_checkpoint(write_restart);
   const bool finished = sim.run();
+  if (sim.iterating())
+    write_restart(); // to continue or extend the run (restart/file)
+  else if (!finished)
+    std::cerr << "span: interrupted before the coupling iterations; no restart file (a fill "
+                 "cannot be continued)\n";
   const coupling::SpanResults& r = sim.results();
   std::cerr << "span: fill " << r.fill.particles << " particles, " << r.fill.mass
             << " kg, bulk density " << r.fill.bulk_density << " kg/m^3\n";
@@ -233,6 +254,13 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"flexure_resistance_N", r.flexure_energy / spans},
       {"flexure_resistance_momentum_N", r.flexure_momentum / spans},
       {"dissipation_N", r.dissipation / spans},
+      {"gravity_work_N", r.gravity_work / spans},
+      {"flexure_resistance_standard_error_N", r.flexure_energy_error / spans},
+      {"flexure_resistance_momentum_standard_error_N", r.flexure_momentum_error / spans},
+      {"dissipation_standard_error_N", r.dissipation_error / spans},
+      {"profile_x_m", p.x},
+      {"wing_pressure_profile_Pa", pressure},
+      {"lateral_ratio_profile", k},
       {"flexure_resistance_N_per_m", r.flexure_energy / (spans * a)},
       {"net_longitudinal_force_N", r.net_longitudinal_force},
       {"din22101_main_resistance_N", din},
@@ -244,6 +272,8 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"vdi2341_centre_roll_share", 0.5 + 0.005 * s.belt.trough.wing_angle * degrees_per_radian},
       {"history", history},
       {"threads", threads_},
+      {"neighbour_rebuilds", sim.dem().neighbour_rebuilds()},
+      {"dem_steps", sim.dem().step_count()},
       {"dem_s", r.dem_seconds},
       {"fe_s", r.fe_seconds},
       {"coupling_s", r.coupling_seconds},
@@ -301,6 +331,19 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
   snapshots.write({dem.time(), dem.settings().time_step, dem.particles(), dem.walls(),
                    dem.wall_contacts(), dem.pair_contacts(), dem.wall_contact_count(),
                    dem.contact_power()});
+  // The particles with the K of their bin and side, for ParaView (Point Gaussian by radius).
+  output::VtuGrid grid = output::particle_grid(dem.particles());
+  output::VtuArray k{"K of bin and wing [-]", 1, {}};
+  const double a = sim.settings().belt.trough.length;
+  for (std::size_t i = 0; i < dem.particles().n_owned(); ++i) {
+    const dem::Vec3& x = dem.particles().x[i];
+    const std::size_t b =
+        std::min(p.x.size() - 1, static_cast<std::size_t>(sim.motion().lab_x(x.x(), dem.time()) /
+                                                          a * static_cast<double>(p.x.size())));
+    k.values.push_back(p.lateral_ratio[x.y() < 0.0 ? 0 : 1][b]);
+  }
+  grid.point_data.push_back(std::move(k));
+  output::write_vtu(dir / "span_particles.vtu", grid);
   output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   output::run_plot_script("plot_span.py", {(dir / "span.h5").string(), dir.string()});
 
@@ -327,11 +370,11 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
               summary["switch_position_fraction"].get<double>(),
               1e3 * summary["midspan_sag_m"].get<double>(),
               summary["max_wing_rotation_deg"].get<double>());
-  std::printf("  flexure resistance %.3f N (energy), %.3f N (momentum), dissipation %.3f N; "
-              "DIN 22101 F_H %.1f N per span\n",
+  std::printf("  flexure resistance %.3f N (energy), %.3f N (momentum), dissipation %.3f N "
+              "(gravity's share %.3f N); DIN 22101 F_H %.1f N per span\n",
               summary["flexure_resistance_N"].get<double>(),
               summary["flexure_resistance_momentum_N"].get<double>(),
-              summary["dissipation_N"].get<double>(),
+              summary["dissipation_N"].get<double>(), summary["gravity_work_N"].get<double>(),
               summary["din22101_main_resistance_N"].get<double>());
   std::printf("  vertical load on belt %.1f N, material weight %.1f N; particles lost %zu\n",
               r.belt_vertical_load, r.material_weight, r.particles_lost);

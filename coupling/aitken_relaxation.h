@@ -6,6 +6,7 @@
 // model from residual differences is the first thing to go wrong; Aitken needs one dot product
 // and its factor is clamped to [min_factor, max_factor] against noise.
 
+#include <utility>
 #include <vector>
 
 namespace beltsim::coupling {
@@ -18,6 +19,13 @@ public:
   // The next iterate x + omega r, with omega updated from r and the last residual.
   std::vector<double> step(const std::vector<double>& x, const std::vector<double>& r);
   double factor() const { return omega_; }
+  // Its memory, for restart files: the factor and the last residual.
+  const std::vector<double>& last_residual() const { return last_r_; }
+  void restore(double factor, std::vector<double> last_residual)
+  {
+    omega_ = factor;
+    last_r_ = std::move(last_residual);
+  }
 
 private:
   double omega_, min_, max_;

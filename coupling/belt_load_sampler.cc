@@ -7,9 +7,10 @@ namespace beltsim::coupling {
 
 BeltLoadSampler::BeltLoadSampler(const BeltWall& wall, const BeltWaveMotion& motion,
                                  int belt_wall_id, const trough::TroughSection& top_face,
-                                 const fem::BeltSurface& fe, const WingBins& bins)
+                                 const fem::BeltSurface& fe, const WingBins& bins,
+                                 const dem::Vec3& gravity)
     : wall_(wall), motion_(motion), wall_id_(belt_wall_id), top_(top_face),
-      fe_columns_(fe.n_across), fe_rows_(fe.n_along - 1), bins_(bins),
+      fe_columns_(fe.n_across), fe_rows_(fe.n_along - 1), gravity_(gravity), bins_(bins),
       n_across_(static_cast<std::size_t>(std::ceil(bins.across_length / bins.across_width - 1e-9)))
 {
   impulse_.assign(fe.n_vertices(), dem::Vec3::Zero());
@@ -24,7 +25,7 @@ void BeltLoadSampler::reset(double t)
   std::fill(impulse_.begin(), impulse_.end(), dem::Vec3::Zero());
   for (auto& w : wing_)
     std::fill(w.begin(), w.end(), 0.0);
-  belt_work_ = absorbed_work_ = 0.0;
+  belt_work_ = absorbed_work_ = gravity_work_ = 0.0;
   belt_impulse_.setZero();
 }
 
@@ -45,6 +46,11 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
 {
   duration_ += c.dt;
   absorbed_work_ -= c.contact_power * c.dt;
+  // A bed that still compacts (or swells) turns potential energy into dissipation.
+  double gravity_power = 0.0;
+  for (std::size_t i = 0; i < c.particles.n_owned(); ++i)
+    gravity_power += c.particles.mass[i] * gravity_.dot(c.particles.v[i]);
+  gravity_work_ += gravity_power * c.dt;
   const dem::TriangleMesh& mesh = c.walls.mesh(wall_id_);
   const double a = wall_.period(), row = a / static_cast<double>(fe_rows_);
   const double bin_x = a / static_cast<double>(bins_.along);
@@ -96,6 +102,7 @@ BeltLoadWindow BeltLoadSampler::window() const
   }
   w.belt_power = belt_work_ * inv;
   w.absorbed_power = absorbed_work_ * inv;
+  w.gravity_power = gravity_work_ * inv;
   w.belt_force = belt_impulse_ * inv;
   return w;
 }
@@ -114,6 +121,7 @@ BeltLoadWindow remainder(const BeltLoadWindow& whole, const BeltLoadWindow& part
       r.wing_pressure[s][k] = a * whole.wing_pressure[s][k] - b * part.wing_pressure[s][k];
   r.belt_power = a * whole.belt_power - b * part.belt_power;
   r.absorbed_power = a * whole.absorbed_power - b * part.absorbed_power;
+  r.gravity_power = a * whole.gravity_power - b * part.gravity_power;
   r.belt_force = a * whole.belt_force - b * part.belt_force;
   return r;
 }
@@ -127,6 +135,7 @@ void BeltLoadSampler::write_state(dem::OutputArchive& out) const
     out.put_vector(w);
   out.put(belt_work_);
   out.put(absorbed_work_);
+  out.put(gravity_work_);
   out.put(belt_impulse_);
 }
 
@@ -139,6 +148,7 @@ void BeltLoadSampler::read_state(dem::InputArchive& in)
     in.get_vector(w, w.size(), "wing pressure bins");
   belt_work_ = in.get<double>();
   absorbed_work_ = in.get<double>();
+  gravity_work_ = in.get<double>();
   belt_impulse_ = in.get<dem::Vec3>();
 }
 

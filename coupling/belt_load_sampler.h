@@ -29,6 +29,7 @@ struct BeltLoadWindow
   std::array<std::vector<double>, 2> wing_pressure; // [wing][along * n_across + across] [Pa]
   double belt_power = 0.0;                          // mean sum of F . v_wall over belt contacts [W]
   double absorbed_power = 0.0;              // mean power all contacts store or dissipate [W]
+  double gravity_power = 0.0;               // mean power of gravity on the particles [W]
   dem::Vec3 belt_force = dem::Vec3::Zero(); // mean total force of the material on the belt [N]
 };
 
@@ -42,7 +43,7 @@ public:
   // loads go to (its last row the first's periodic twin).
   BeltLoadSampler(const BeltWall& wall, const BeltWaveMotion& motion, int belt_wall_id,
                   const trough::TroughSection& top_face, const fem::BeltSurface& fe,
-                  const WingBins& bins);
+                  const WingBins& bins, const dem::Vec3& gravity);
 
   // Starts a new window at t.
   void reset(double t);
@@ -65,12 +66,13 @@ private:
   int wall_id_;
   trough::TroughSection top_;
   std::size_t fe_columns_, fe_rows_;
+  dem::Vec3 gravity_;
   WingBins bins_;
   std::size_t n_across_;
   double start_ = 0.0, duration_ = 0.0;
   std::vector<dem::Vec3> impulse_;          // per FE vertex [N s]
   std::array<std::vector<double>, 2> wing_; // normal impulse per bin [N s]
-  double belt_work_ = 0.0, absorbed_work_ = 0.0;
+  double belt_work_ = 0.0, absorbed_work_ = 0.0, gravity_work_ = 0.0;
   dem::Vec3 belt_impulse_ = dem::Vec3::Zero();
 };
 

@@ -1,5 +1,6 @@
 #include "coupling/span_simulation.h"
 
+#include "dem/system/restart.h"
 #include "rig/rig_geometry.h"
 
 #include <chrono>
@@ -106,8 +107,8 @@ SpanSimulation::SpanSimulation(const SpanSettings& s, const dem::DemSettings& de
       *wall_, s_.coupling.frame, PeriodicBeltField(reference_.n_along - 1, reference_.n_across, a));
   motion_ = motion.get();
   dem_.walls().set_motion(belt_wall_, std::move(motion));
-  sampler_ = &dem_.add_sensor(
-      std::make_unique<BeltLoadSampler>(*wall_, *motion_, belt_wall_, top_, reference_, s_.bins));
+  sampler_ = &dem_.add_sensor(std::make_unique<BeltLoadSampler>(
+      *wall_, *motion_, belt_wall_, top_, reference_, s_.bins, dem_.settings().gravity));
   std::vector<StressProbe> probes;
   for (trough::Panel wing : trough::both_wings) {
     const Eigen::Vector2d p =
@@ -250,17 +251,27 @@ void SpanSimulation::measure(const Window& w)
   const double v = s_.belt.operation.speed;
   const PeriodicBeltField shape = motion_->shape(dem_.time());
   // Momentum: the material's load against the belt's direction of motion along the sag.
-  double momentum = 0.0;
   const std::size_t cols = reference_.n_across;
-  for (std::size_t i = 0; i < shape.rows(); ++i)
-    for (std::size_t j = 0; j < cols; ++j) {
-      const double x = i * shape.row_spacing();
-      const Eigen::Vector3d t = (Eigen::Vector3d::UnitX() + shape.x_derivative(x, j)).normalized();
-      momentum -= w.whole.loads.forces[i * cols + j].dot(t);
-    }
+  const auto momentum = [&](const BeltLoadWindow& lw) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < shape.rows(); ++i)
+      for (std::size_t j = 0; j < cols; ++j) {
+        const double x = i * shape.row_spacing();
+        const Eigen::Vector3d t =
+            (Eigen::Vector3d::UnitX() + shape.x_derivative(x, j)).normalized();
+        sum -= lw.loads.forces[i * cols + j].dot(t);
+      }
+    return sum;
+  };
+  // Half the difference of the halves' means: the standard error of the window's mean.
+  const auto error = [](double first, double second) { return 0.5 * std::abs(first - second); };
+  results_.flexure_energy_error = error(w.first_half.belt_power, w.second_half.belt_power) / v;
+  results_.dissipation_error = error(w.first_half.absorbed_power, w.second_half.absorbed_power) / v;
+  results_.flexure_momentum_error = error(momentum(w.first_half), momentum(w.second_half));
+  results_.flexure_momentum = momentum(w.whole);
   results_.flexure_energy = w.whole.belt_power / v;
-  results_.flexure_momentum = momentum;
   results_.dissipation = w.whole.absorbed_power / v;
+  results_.gravity_work = w.whole.gravity_power / v;
   results_.net_longitudinal_force = w.whole.belt_force.x();
   results_.belt_vertical_load = -w.whole.belt_force.z();
   const dem::ParticleStore& particles = dem_.particles();
@@ -270,95 +281,106 @@ void SpanSimulation::measure(const Window& w)
   results_.material_weight = mass * -dem_.settings().gravity.z();
 }
 
+bool SpanSimulation::iterate(const Window& w)
+{
+  const CouplingSettings& c = s_.coupling;
+  const bool coupled = c.mode != CouplingMode::rigid;
+  const int k = next_iteration_++;
+  // A staggered window ran on a shape that followed the FE through it: judge its end.
+  if (c.mode == CouplingMode::staggered)
+    current_ = motion_->shape(dem_.time());
+  IterationRecord rec;
+  rec.iteration = k;
+  rec.dem_seconds = w.dem_seconds;
+  rec.midspan_sag = -current_.value(0.5 * s_.belt.trough.length, reference_.n_across / 2).z();
+  if (k == 1) // the first window runs on the idler shape: the rigid control's K
+    for (std::size_t sw = 0; sw < 2; ++sw) {
+      double sum = 0.0;
+      for (std::size_t b = 0; b < s_.bins.along; ++b)
+        sum += stress_->lateral_ratio(sw, b);
+      rigid_k_[sw] = sum / static_cast<double>(s_.bins.along);
+    }
+  measure(w);
+  results_.iterations = k;
+  const auto bin_loads = [&](const BeltLoadWindow& lw) {
+    return binned(lw.loads.forces, reference_, top_, s_.bins.along);
+  };
+  const std::vector<Eigen::Vector3d> loads = bin_loads(w.whole);
+  const double load_scale = std::max(rms(loads), 1e-30);
+  // The window mean's noise is half the rms difference of its halves; two windows differ by
+  // sqrt(2) of it from noise alone.
+  rec.load_noise = std::sqrt(2.0) * 0.5 *
+                   rms_difference(bin_loads(w.first_half), bin_loads(w.second_half)) / load_scale;
+  rec.load_change = last_loads_.empty() ? 1.0 : rms_difference(loads, last_loads_) / load_scale;
+  last_loads_ = loads;
+  bool converged = k > 1 && net_of_noise(rec.load_change, rec.load_noise) < c.tolerance;
+  if (coupled) {
+    const auto t_fe = std::chrono::steady_clock::now();
+    const PeriodicBeltField u1 = solve(w.first_half.loads), u2 = solve(w.second_half.loads);
+    const PeriodicBeltField u = solve(w.whole.loads);
+    rec.fe_seconds = seconds_since(t_fe);
+    results_.fe_seconds += rec.fe_seconds;
+    const double scale = std::max(u.rms(), 1e-30);
+    rec.displacement_change = u.rms_difference(current_) / scale;
+    rec.displacement_noise = std::sqrt(2.0) * 0.5 * u1.rms_difference(u2) / scale;
+    converged =
+        converged && net_of_noise(rec.displacement_change, rec.displacement_noise) < c.tolerance;
+    if (c.mode == CouplingMode::staggered) {
+      rec.relaxation = c.relaxation;
+    } else if (!converged) {
+      std::vector<double> r = u.flat(), x = current_.flat();
+      for (std::size_t i = 0; i < r.size(); ++i)
+        r[i] -= x[i];
+      current_.set_flat(aitken_->step(x, r));
+      rec.relaxation = aitken_->factor();
+    }
+  }
+  results_.history.push_back(rec);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "span: iteration %d: displacement %.4f (noise %.4f), load %.4f (noise %.4f), "
+                "relaxation %.3f, mid-span sag %.3f mm, DEM %.1f s, FE %.2f s\n",
+                k, rec.displacement_change, rec.displacement_noise, rec.load_change, rec.load_noise,
+                rec.relaxation, rec.midspan_sag * 1e3, rec.dem_seconds, rec.fe_seconds);
+  std::fputs(line, stderr);
+  return converged;
+}
+
 bool SpanSimulation::run()
 {
   const auto t_start = std::chrono::steady_clock::now();
-  if (!fill())
-    return false;
-  const std::size_t after_fill = dem_.removed_particles();
-  // Ramp the belt up to speed, then let the flow over the idlers settle for half a transit.
-  run_.set_stage("speed ramp");
-  motion_->ramp_speed(dem_.time(), s_.speed_ramp_time, s_.belt.operation.speed);
-  if (!run_.advance_to(dem_.time() + s_.speed_ramp_time + 0.5 * transit_time()))
-    return false;
-
   const CouplingSettings& c = s_.coupling;
-  const bool coupled = c.mode != CouplingMode::rigid;
-  AitkenRelaxation aitken(c.relaxation);
-  PeriodicBeltField current = motion_->shape(dem_.time());
-  std::vector<Eigen::Vector3d> last_loads;
+  if (!iterating_) {
+    if (!fill())
+      return false;
+    removed_after_fill_ = dem_.removed_particles();
+    // Ramp the belt up to speed, then let the flow over the idlers settle for half a transit.
+    run_.set_stage("speed ramp");
+    motion_->ramp_speed(dem_.time(), s_.speed_ramp_time, s_.belt.operation.speed);
+    if (!run_.advance_to(dem_.time() + s_.speed_ramp_time + 0.5 * transit_time()))
+      return false;
+    current_ = motion_->shape(dem_.time());
+    aitken_ = std::make_unique<AitkenRelaxation>(c.relaxation);
+    iterating_ = true;
+  }
   bool interrupted = false;
-  for (int k = 1; k <= c.max_iterations; ++k) {
-    run_.set_stage("iteration " + std::to_string(k));
+  while (next_iteration_ <= c.max_iterations) {
+    run_.set_stage("iteration " + std::to_string(next_iteration_));
     Window w;
     if (!run_window(w)) {
       interrupted = true;
       break;
     }
-    IterationRecord rec;
-    rec.iteration = k;
-    rec.dem_seconds = w.dem_seconds;
-    rec.midspan_sag = -current.value(0.5 * s_.belt.trough.length, reference_.n_across / 2).z();
-    if (k == 1)
-      for (std::size_t sw = 0; sw < 2; ++sw) {
-        double sum = 0.0;
-        for (std::size_t b = 0; b < s_.bins.along; ++b)
-          sum += stress_->lateral_ratio(sw, b);
-        rigid_k_[sw] = sum / static_cast<double>(s_.bins.along);
-      }
-    measure(w);
-    results_.iterations = k;
-    const auto bin_loads = [&](const BeltLoadWindow& lw) {
-      return binned(lw.loads.forces, reference_, top_, s_.bins.along);
-    };
-    const std::vector<Eigen::Vector3d> loads = bin_loads(w.whole);
-    const double load_scale = std::max(rms(loads), 1e-30);
-    // The window mean's noise is half the rms difference of its halves; two windows differ by
-    // sqrt(2) of it from noise alone.
-    rec.load_noise = std::sqrt(2.0) * 0.5 *
-                     rms_difference(bin_loads(w.first_half), bin_loads(w.second_half)) / load_scale;
-    rec.load_change = last_loads.empty() ? 1.0 : rms_difference(loads, last_loads) / load_scale;
-    last_loads = loads;
-    bool converged = k > 1 && net_of_noise(rec.load_change, rec.load_noise) < c.tolerance;
-    if (coupled) {
-      const auto t_fe = std::chrono::steady_clock::now();
-      const PeriodicBeltField u1 = solve(w.first_half.loads), u2 = solve(w.second_half.loads);
-      const PeriodicBeltField u = solve(w.whole.loads);
-      rec.fe_seconds = seconds_since(t_fe);
-      results_.fe_seconds += rec.fe_seconds;
-      const double scale = std::max(u.rms(), 1e-30);
-      rec.displacement_change = u.rms_difference(current) / scale;
-      rec.displacement_noise = std::sqrt(2.0) * 0.5 * u1.rms_difference(u2) / scale;
-      converged =
-          converged && net_of_noise(rec.displacement_change, rec.displacement_noise) < c.tolerance;
-      if (c.mode == CouplingMode::staggered) {
-        rec.relaxation = c.relaxation;
-      } else if (!converged) {
-        std::vector<double> r = u.flat(), x = current.flat();
-        for (std::size_t i = 0; i < r.size(); ++i)
-          r[i] -= x[i];
-        current.set_flat(aitken.step(x, r));
-        rec.relaxation = aitken.factor();
-      }
-    }
-    results_.history.push_back(rec);
-    if (run_.interrupted())
-      break;
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "span: iteration %d: displacement %.4f (noise %.4f), load %.4f (noise %.4f), "
-                  "relaxation %.3f, mid-span sag %.3f mm, DEM %.1f s, FE %.2f s\n",
-                  k, rec.displacement_change, rec.displacement_noise, rec.load_change,
-                  rec.load_noise, rec.relaxation, rec.midspan_sag * 1e3, rec.dem_seconds,
-                  rec.fe_seconds);
-    std::fputs(line, stderr);
+    const bool converged = iterate(w);
+    if (checkpoint_)
+      checkpoint_();
     if (converged) {
       results_.converged = true;
       break;
     }
-    if (c.mode == CouplingMode::steady && k < c.max_iterations) {
-      run_.set_stage("blend " + std::to_string(k));
-      motion_->blend_to(dem_.time(), c.ramp_time, current);
+    if (c.mode == CouplingMode::steady && next_iteration_ <= c.max_iterations) {
+      run_.set_stage("blend " + std::to_string(next_iteration_ - 1));
+      motion_->blend_to(dem_.time(), c.ramp_time, current_);
       const auto t_blend = std::chrono::steady_clock::now();
       if (!run_.advance_to(dem_.time() + c.ramp_time)) {
         interrupted = true;
@@ -367,21 +389,94 @@ bool SpanSimulation::run()
       results_.dem_seconds += seconds_since(t_blend);
     }
   }
-  if (coupled)
+  if (c.mode != CouplingMode::rigid)
     results_.roll_forces = belt_->roll_forces();
   const fem::BeltProfiles fe = belt_->profiles(4 * static_cast<unsigned int>(s_.bins.along) + 1);
   results_.profiles.belt_x = fe.x;
   results_.profiles.centre_sag = fe.centre_sag;
   results_.profiles.wing_rotation = fe.wing_rotation;
-  if (!coupled) { // the belt kept its idler shape
+  if (c.mode == CouplingMode::rigid) { // the belt kept its idler shape
     std::fill(results_.profiles.centre_sag.begin(), results_.profiles.centre_sag.end(), 0.0);
     std::fill(results_.profiles.wing_rotation.begin(), results_.profiles.wing_rotation.end(), 0.0);
   }
-  results_.particles_lost = dem_.removed_particles() - after_fill;
+  results_.particles_lost = dem_.removed_particles() - removed_after_fill_;
   for (const IterationRecord& r : results_.history)
     results_.dem_seconds += r.dem_seconds;
-  results_.coupling_seconds = seconds_since(t_start);
+  results_.coupling_seconds += seconds_since(t_start);
   return !interrupted;
+}
+
+namespace {
+
+constexpr const char* restart_magic = "beltsim span restart 1";
+
+} // namespace
+
+void SpanSimulation::write_restart(std::ostream& stream)
+{
+  dem::OutputArchive out(stream);
+  out.put_tag(restart_magic);
+  out.put<std::uint8_t>(iterating_ ? 1 : 0);
+  out.put<std::int32_t>(next_iteration_);
+  out.put<std::uint64_t>(removed_after_fill_);
+  const rig::FillReport& f = results_.fill;
+  for (std::size_t n : {f.generated, f.removed_by_shaping, f.lost, f.particles})
+    out.put<std::uint64_t>(n);
+  for (double v : {f.mass, f.bulk_density, f.kinetic_energy, rigid_k_[0], rigid_k_[1],
+                   results_.fe_seconds, results_.coupling_seconds})
+    out.put(v);
+  out.put_vector(current_.rows() > 0 ? current_.flat() : std::vector<double>{});
+  out.put_vector(last_loads_);
+  out.put(aitken_ ? aitken_->factor() : s_.coupling.relaxation);
+  out.put_vector(aitken_ ? aitken_->last_residual() : std::vector<double>{});
+  out.put<std::uint64_t>(results_.history.size());
+  for (const IterationRecord& r : results_.history) {
+    out.put<std::int32_t>(r.iteration);
+    for (double v : {r.displacement_change, r.load_change, r.displacement_noise, r.load_noise,
+                     r.relaxation, r.midspan_sag, r.dem_seconds, r.fe_seconds})
+      out.put(v);
+  }
+  dem::write_restart(dem_, stream);
+}
+
+void SpanSimulation::read_restart(std::istream& stream)
+{
+  dem::InputArchive in(stream);
+  try {
+    in.expect_tag(restart_magic);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("not a beltsim span restart file (or one of an older version)");
+  }
+  if (iterating_ || dem_.particles().n_owned() > 0)
+    throw std::logic_error("span restart: read into a fresh span only");
+  if (in.get<std::uint8_t>() == 0)
+    throw std::runtime_error("span restart: the file was written before the coupling iterations "
+                             "(fill or speed ramp), which cannot be continued; rerun the case");
+  next_iteration_ = in.get<std::int32_t>();
+  removed_after_fill_ = in.get<std::uint64_t>();
+  rig::FillReport& f = results_.fill;
+  for (std::size_t* n : {&f.generated, &f.removed_by_shaping, &f.lost, &f.particles})
+    *n = in.get<std::uint64_t>();
+  for (double* v : {&f.mass, &f.bulk_density, &f.kinetic_energy, &rigid_k_[0], &rigid_k_[1],
+                    &results_.fe_seconds, &results_.coupling_seconds})
+    *v = in.get<double>();
+  current_ = motion_->shape(0.0);
+  current_.set_flat(in.get_vector<double>());
+  last_loads_ = in.get_vector<Eigen::Vector3d>();
+  const double omega = in.get<double>();
+  aitken_ = std::make_unique<AitkenRelaxation>(s_.coupling.relaxation);
+  aitken_->restore(omega, in.get_vector<double>());
+  results_.history.resize(in.get<std::uint64_t>());
+  for (IterationRecord& r : results_.history) {
+    r.iteration = in.get<std::int32_t>();
+    for (double* v : {&r.displacement_change, &r.load_change, &r.displacement_noise, &r.load_noise,
+                      &r.relaxation, &r.midspan_sag, &r.dem_seconds, &r.fe_seconds})
+      *v = in.get<double>();
+  }
+  results_.iterations = next_iteration_ - 1;
+  // The FE keeps no state between iterations: the next window's loads get a fresh solve.
+  dem::read_restart(dem_, stream);
+  iterating_ = true;
 }
 
 } // namespace beltsim::coupling

@@ -79,9 +79,9 @@ struct SpanProfiles
   std::array<double, 2> rigid_lateral_ratio{};            // K of the rigid window, span mean [-]
   // Standard errors of one bin's value from the window's two halves (pooled over the bins).
   std::array<double, 2> wing_pressure_error{}, lateral_ratio_error{};
-  std::vector<double> pressure_across;                    // bin centres up the wing [m]
-  std::array<std::vector<double>, 2> wing_pressure_map;   // [along * across] [Pa]
-  std::vector<double> belt_x, centre_sag, wing_rotation;  // FE [m, m, rad]
+  std::vector<double> pressure_across;                   // bin centres up the wing [m]
+  std::array<std::vector<double>, 2> wing_pressure_map;  // [along * across] [Pa]
+  std::vector<double> belt_x, centre_sag, wing_rotation; // FE [m, m, rad]
 };
 
 struct SpanResults
@@ -90,13 +90,16 @@ struct SpanResults
   int iterations = 0;
   std::vector<IterationRecord> history;
   SpanProfiles profiles;
-  rig::FillReport fill;                  // fill.lost: spilled over the wing edges while filling
-  double material_weight = 0.0;          // m g of the particles on the belt [N]
-  double belt_vertical_load = 0.0;       // mean vertical force of the material on the belt [N]
-  double flexure_energy = 0.0;           // mean belt power / v, per DEM box [N]
-  double flexure_momentum = 0.0;         // -sum f . t over the FE vertices, per DEM box [N]
-  double dissipation = 0.0;              // mean power the contacts absorb / v [N]
-  double net_longitudinal_force = 0.0;   // mean x-force of the material on the belt [N]
+  rig::FillReport fill;                // fill.lost: spilled over the wing edges while filling
+  double material_weight = 0.0;        // m g of the particles on the belt [N]
+  double belt_vertical_load = 0.0;     // mean vertical force of the material on the belt [N]
+  double flexure_energy = 0.0;         // mean belt power / v, per DEM box [N]
+  double flexure_momentum = 0.0;       // -sum f . t over the FE vertices, per DEM box [N]
+  double dissipation = 0.0;            // mean power the contacts absorb / v [N]
+  double gravity_work = 0.0;           // mean power of gravity / v: a compacting bed's share [N]
+  double net_longitudinal_force = 0.0; // mean x-force of the material on the belt [N]
+  // Standard errors of the three from the window's halves [N].
+  double flexure_energy_error = 0.0, flexure_momentum_error = 0.0, dissipation_error = 0.0;
   std::vector<double> roll_forces;       // loaded: centre, left, right [N]
   std::vector<double> empty_roll_forces; // the empty belt's
   std::size_t particles_lost = 0;        // left the belt after the fill
@@ -113,6 +116,17 @@ public:
   // Fill, speed ramp and coupling iterations; false if Ctrl-C stopped it (the results then
   // describe the last complete window).
   bool run();
+  // Restart files: the coupling state (the iteration reached, the belt shape the DEM runs on,
+  // the relaxation's memory, the history so far) followed by the DEM state with its belt motion
+  // and sensors (dem::write_restart).  Written during the iterations; read_restart() then takes
+  // the place of the fill and the speed ramp, and run() goes on with the next window (a window
+  // that Ctrl-C cut short is run again whole).
+  void write_restart(std::ostream& out);
+  void read_restart(std::istream& in);
+  // Calls `write` after every completed iteration.
+  void set_checkpoint(std::function<void()> write) { checkpoint_ = std::move(write); }
+  // Whether the run has reached the iterations (only then can a restart file be continued).
+  bool iterating() const { return iterating_; }
   const SpanResults& results() const { return results_; }
 
   dem::DemSystem& dem() { return dem_; }
@@ -133,6 +147,8 @@ private:
     double dem_seconds = 0.0;
   };
   bool fill();
+  // One coupling iteration after its window; returns whether it converged.
+  bool iterate(const Window& w);
   bool run_window(Window& w);
   // FE solve under the self-weight and the loads; returns the lab-frame shape.
   PeriodicBeltField solve(const fem::BeltLoads& loads);
@@ -153,6 +169,14 @@ private:
   dem::RunControl run_;
   SpanResults results_;
   std::array<double, 2> rigid_k_{};
+  // The iteration state, kept between windows (and in restart files).
+  bool iterating_ = false;
+  int next_iteration_ = 1;
+  std::size_t removed_after_fill_ = 0;
+  PeriodicBeltField current_;               // the shape the DEM runs on
+  std::vector<Eigen::Vector3d> last_loads_; // binned loads of the last window
+  std::unique_ptr<AitkenRelaxation> aitken_;
+  std::function<void()> checkpoint_;
 };
 
 } // namespace beltsim::coupling

@@ -54,6 +54,13 @@ void CouplingParameters::declare(dealii::ParameterHandler& prm)
   declare_quantity(prm, "stress sample steps", "20", Integer(1, 1000000), "-",
                    "DEM steps between coarse-grained stress samples.");
   prm.leave_subsection();
+
+  prm.enter_subsection("restart");
+  prm.declare_entry("file", "", dealii::Patterns::Anything(),
+                    "A restart.bin of an earlier span run of the same case to continue from, at "
+                    "the iteration it reached; empty: a fresh run.  Every span run writes "
+                    "restart.bin after each iteration and when it ends or is interrupted.");
+  prm.leave_subsection();
 }
 
 void CouplingParameters::parse(dealii::ParameterHandler& prm)
@@ -80,6 +87,9 @@ void CouplingParameters::parse(dealii::ParameterHandler& prm)
   stress_width = prm.get_double("stress kernel width");
   probe_height = prm.get_double("probe height");
   stress_sample_steps = prm.get_integer("stress sample steps");
+  prm.leave_subsection();
+  prm.enter_subsection("restart");
+  restart_file = prm.get("file");
   prm.leave_subsection();
 }
 

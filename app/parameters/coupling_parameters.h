@@ -5,6 +5,7 @@
 #include "coupling/span_simulation.h"
 
 #include <deal.II/base/parameter_handler.h>
+#include <string>
 
 namespace beltsim::app {
 
@@ -18,6 +19,7 @@ struct CouplingParameters
   double stress_width = 0.005;
   double probe_height = 0.5;
   long stress_sample_steps = 20;
+  std::string restart_file; ///< `restart/file`: continue from it; empty: a fresh run
 
   static void declare(dealii::ParameterHandler& prm);
   /// Throws InputError naming the entry on bad input.

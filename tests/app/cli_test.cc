@@ -175,11 +175,9 @@ TEST(Cli, BareCaseNameSelectsABuiltInCase)
 // validation of its command, which the file name's prefix names; --check writes nothing.
 TEST(Cli, EveryShippedCaseIsValid)
 {
-  const std::map<std::string, std::string> command_of = {{"theory_", "theory"},
-                                                         {"rig_", "rig"},
-                                                         {"belt_", "belt"},
-                                                         {"calibrate_", "calibrate"},
-                                                         {"shear_", "shear"}};
+  const std::map<std::string, std::string> command_of = {
+      {"theory_", "theory"},       {"rig_", "rig"},     {"belt_", "belt"},
+      {"calibrate_", "calibrate"}, {"shear_", "shear"}, {"span_", "span"}};
   const std::string dir = fresh_directory("check_cases");
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(cases)) {

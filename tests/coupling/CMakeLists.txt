@@ -7,3 +7,12 @@ beltsim_test(coupling_tests MPI
     coarse_grained_stress_test.cc
     periodic_belt_field_test.cc
   LIBS beltsim_coupling)
+
+# All span runs in one process: the tests share them (span_test.cc).
+add_executable(span_test span_test.cc)
+target_link_libraries(span_test PRIVATE beltsim_run_process GTest::gtest_main)
+target_include_directories(span_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(span_test PRIVATE BELTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(span_test beltsim)
+add_test(NAME coupling_span COMMAND span_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(coupling_span PROPERTIES TIMEOUT 1800 ENVIRONMENT "OMP_NUM_THREADS=1")
