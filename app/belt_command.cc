@@ -89,8 +89,9 @@ nlohmann::json BeltCommand::run(const RunContext& context)
       {"applied_load_N", {applied.x(), applied.y(), applied.z()}},
   };
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
-  output::run_plot_script("plot_belt.py", {(context.output_dir / "belt_profiles.h5").string(),
-                                           (context.output_dir / "belt_profiles.png").string()});
+  const auto png = context.output_dir / "belt_profiles.png";
+  output::run_plot_script(
+      "plot_belt.py", {(context.output_dir / "belt_profiles.h5").string(), png.string()}, {png});
   return summary;
 }
 

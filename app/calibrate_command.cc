@@ -168,9 +168,9 @@ nlohmann::json CalibrateCommand::run(const RunContext& context)
                             {"threads", threads},
                             {"material_file", destination.string()}};
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
+  const auto png = context.output_dir / "calibration.png";
   output::run_plot_script("plot_calibration.py",
-                          {(context.output_dir / "summary.json").string(),
-                           (context.output_dir / "calibration.png").string()});
+                          {(context.output_dir / "summary.json").string(), png.string()}, {png});
 
   std::printf("Angle-of-repose calibration: %s\n  %s = %.4g -> %.2f deg (target %.1f-%.1f deg), "
               "%s after %zu trials\n  material file: %s\n",

@@ -154,8 +154,10 @@ RigCommand::Summary RigCommand::summarise() const
 {
   rig::RigSimulation& sim = *sim_;
   const rig::FillReport& fill = sim.fill_report();
-  Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}};
+  Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}, {}};
   const rig::RigResults& results = out.results;
+  out.findings = rig::paper_findings(
+      {results, out.kh_dem, trough_.loaded_wing_length, sim.motion().frequency(), material_.name});
   const analysis::ProfileSummary& open = results.profile.open_summary;
   const analysis::ProfileSummary& closed = results.profile.closed_summary;
   const double cycles_now = sim.cycles_run() - cycles_before_;
@@ -166,6 +168,14 @@ RigCommand::Summary RigCommand::summarise() const
     pads[key(p.name)] = {{"open_mean_Pa", p.open_mean},
                          {"closed_mean_Pa", p.closed_mean},
                          {"dominant_frequency_Hz", p.dominant_frequency}};
+  nlohmann::json findings = nlohmann::json::array();
+  for (const rig::Finding& f : out.findings)
+    findings.push_back({{"name", f.name},
+                        {"value", f.value},
+                        {"low", f.low},
+                        {"high", f.high},
+                        {"unit", f.unit},
+                        {"met", f.met()}});
   out.json = {
       {"material", material_.name},
       {"interrupted", !finished_},
@@ -201,6 +211,7 @@ RigCommand::Summary RigCommand::summarise() const
       {"open_profile_Pa", results.profile.open},
       {"closed_profile_Pa", results.profile.closed},
       {"pads", pads},
+      {"findings", findings},
       {"threads", threads_},
       {"fill_seconds", sim.fill_seconds()},
       {"seconds_per_cycle", cycle_seconds},
@@ -236,6 +247,13 @@ void RigCommand::report(const Summary& summary) const
     if (results.profile.distance[b] < trough_.loaded_wing_length)
       std::printf("  %10.3f %10.0f %12.0f\n", results.profile.distance[b], results.profile.open[b],
                   results.profile.closed[b]);
+  std::printf("  %-40s %10s %21s  %s\n", "paper finding", "value", "paper's range", "met");
+  for (const rig::Finding& f : summary.findings) {
+    const char* unit = f.unit == "1" ? "" : f.unit.c_str();
+    std::snprintf(line, sizeof line, "  %-40s %10.4g %10.4g - %-8.4g %-3s %s\n", f.name.c_str(),
+                  f.value, f.low, f.high, unit, f.met() ? "yes" : "NO");
+    std::fputs(line, stdout);
+  }
   std::fflush(stdout);
 }
 
@@ -292,7 +310,8 @@ void RigCommand::write(const RunContext& context, const Summary& summary) const
 
   output::write_file_atomically(dir / "summary.json", summary.json.dump(2) + "\n");
   output::run_plot_script(
-      "plot_rig.py", {(dir / "rig.h5").string(), (dir / "summary.json").string(), dir.string()});
+      "plot_rig.py", {(dir / "rig.h5").string(), (dir / "summary.json").string(), dir.string()},
+      {dir / "pad_traces.png", dir / "load_profiles.png"});
 }
 
 } // namespace beltsim::app

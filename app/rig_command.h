@@ -10,6 +10,7 @@
 #include "app/parameters/snapshot_parameters.h"
 #include "app/parameters/trough_parameters.h"
 #include "dem/sensors/contact_monitor.h"
+#include "rig/rig_findings.h"
 #include "rig/rig_results.h"
 #include "rig/rig_simulation.h"
 #include "theory/wedge_pad_pressures.h"
@@ -32,11 +33,12 @@ public:
 
 private:
   // What summarise() makes of the run: the reduced measurements, the Krause-Hettler pressures at
-  // the bulk density the fill reached, and the JSON summary.
+  // the bulk density the fill reached, the paper's findings and the JSON summary.
   struct Summary
   {
     rig::RigResults results;
     theory::WedgePadPressures kh_dem;
+    std::vector<rig::Finding> findings;
     nlohmann::json json;
   };
 

@@ -100,8 +100,9 @@ nlohmann::json ShearCommand::run(const RunContext& context)
                             {"particles", particles},
                             {"threads", threads}};
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
-  output::run_plot_script("plot_shear.py", {(context.output_dir / "summary.json").string(),
-                                            (context.output_dir / "shear.png").string()});
+  const auto png = context.output_dir / "shear.png";
+  output::run_plot_script("plot_shear.py",
+                          {(context.output_dir / "summary.json").string(), png.string()}, {png});
 
   std::printf("Periodic shear cell: %s, %zu particles\n  normal stress [Pa]  tan phi  phi [deg]  "
               "inertial number\n",

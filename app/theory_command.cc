@@ -90,9 +90,11 @@ nlohmann::json TheoryCommand::run(const RunContext& context)
   };
   write_trial_wedges(context);
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
-  output::run_plot_script("plot_theory.py", {(context.output_dir / "theory.h5").string(),
-                                             (context.output_dir / "summary.json").string(),
-                                             (context.output_dir / "trial_wedges.png").string()});
+  const auto png = context.output_dir / "trial_wedges.png";
+  output::run_plot_script("plot_theory.py",
+                          {(context.output_dir / "theory.h5").string(),
+                           (context.output_dir / "summary.json").string(), png.string()},
+                          {png});
   return summary;
 }
 

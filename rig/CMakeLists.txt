@@ -1,6 +1,7 @@
 # rig: the paper's oscillating test rig, an application built on the DEM engine.
 beltsim_plain_library(beltsim_rig SOURCES
   rig_fill.cc
+  rig_findings.cc
   rig_geometry.cc
   rig_results.cc
   rig_simulation.cc

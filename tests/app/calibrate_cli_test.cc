@@ -45,6 +45,7 @@ TEST(CalibrateCli, WritesAMaterialFileThatOtherCommandsRead)
   const std::string material = read(dir + "/material_calibrated.prm");
   EXPECT_NE(material.find("set rolling friction"), std::string::npos);
   EXPECT_NE(material.find("converged"), std::string::npos);
+  EXPECT_TRUE(beltsim::test::is_png(dir + "/calibration.png")) << run.err;
   // The written file is a valid material section for every command.
   const auto theory =
       run_beltsim("theory " + dir + "/material_calibrated.prm --output " + dir + "/theory");

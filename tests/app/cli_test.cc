@@ -7,6 +7,7 @@
 #include <map>
 
 using beltsim::test::fresh_directory;
+using beltsim::test::is_png;
 using beltsim::test::run_beltsim;
 
 namespace {
@@ -33,7 +34,28 @@ TEST(Cli, TheoryCasesReproduceTable1ThroughTheCli)
     EXPECT_NEAR(summary["theta_p_deg"].get<double>(), e.theta_p, 1.0) << e.file;
     for (const char* file : {"summary.json", "parameters.prm", "theory.h5", "trial_wedges.csv"})
       EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+    EXPECT_TRUE(is_png(dir + "/trial_wedges.png")) << run.err; // the install step's matplotlib
   }
+}
+
+// Without a working matplotlib the run keeps its other outputs and exit code, and says which
+// picture is missing and why.  A matplotlib that fails to import stands in for a missing one.
+TEST(Cli, APlotFailureNamesTheMissingPngAndKeepsTheOtherOutputs)
+{
+  const auto dir = fresh_directory("plot_failure");
+  std::filesystem::create_directories(dir + "/python/matplotlib");
+  std::ofstream(dir + "/python/matplotlib/__init__.py") << "raise ImportError('no matplotlib')\n";
+  const auto run =
+      run_beltsim("theory --json --output " + dir + "/out", "env PYTHONPATH=" + dir + "/python");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("plot failed: plot_theory.py exited with code 1; not written: "
+                         "trial_wedges.png"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("matplotlib"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/trial_wedges.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/theory.h5"));
 }
 
 TEST(Cli, JsonSummaryIsTheLastLineAndCarriesTheContractKeys)
@@ -167,7 +189,10 @@ TEST(Cli, BareCaseNameSelectsABuiltInCase)
   const auto summary = run.summary();
   EXPECT_EQ(summary["particles"].get<int>(), 17820);
   EXPECT_EQ(summary["threads"].get<int>(), 1);
-  EXPECT_GT(summary["particle_steps_per_s"].get<double>(), 0.0);
+  // The summary's rate is the timed block's (the bench physics: tests/dem/bench).
+  EXPECT_DOUBLE_EQ(summary["particle_steps_per_s"].get<double>(),
+                   17820.0 * 5 / summary["timed_seconds"].get<double>());
+  EXPECT_EQ(summary["timed_steps"].get<int>(), 5);
   EXPECT_EQ(run_beltsim("bench nonsense").exit_code, 2);
 }
 

@@ -39,6 +39,8 @@ TEST(RigOutputs, SnapshotsAndDemTimeSeriesOpenAndAgreeWithTheSummary)
   const auto radius = beltsim::output::test::data_array<double>(vtu, "radius [m]");
   EXPECT_EQ(radius.size(), summary["particles"].get<std::size_t>());
   EXPECT_TRUE(fs::exists(fs::path(dir) / "walls.pvd"));
+  for (const char* png : {"pad_traces.png", "load_profiles.png"}) // the install step's matplotlib
+    EXPECT_TRUE(beltsim::test::is_png(dir + "/" + png)) << png << "\n" << run.err;
 
   // Particles that left the box after the fill are the difference between fill and end.
   const auto lost = summary["particles_lost"].get<std::size_t>();

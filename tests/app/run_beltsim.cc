@@ -1,5 +1,7 @@
 #include "tests/app/run_beltsim.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +50,22 @@ std::string fresh_directory(const std::string& name)
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+bool is_png(const std::string& path)
+{
+  // PNG specification 5.2-5.3: 8 signature bytes, then the IHDR chunk (length, type, width,
+  // height as big-endian 32-bit integers).
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {};
+  if (!in.read(reinterpret_cast<char*>(b), sizeof b))
+    return false;
+  const unsigned char signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  const auto be32 = [&](int i) {
+    return (std::uint32_t(b[i]) << 24) | (b[i + 1] << 16) | (b[i + 2] << 8) | b[i + 3];
+  };
+  return std::equal(signature, signature + 8, b) && std::string(b + 12, b + 16) == "IHDR" &&
+         be32(16) > 0 && be32(20) > 0;
 }
 
 } // namespace beltsim::test

@@ -22,4 +22,7 @@ ProcessResult run_beltsim(const std::string& arguments, const std::string& launc
 /// A fresh, empty folder under the test's working directory.
 std::string fresh_directory(const std::string& name);
 
+/// Whether `path` is a PNG image: the signature, then an image header of non-zero size.
+bool is_png(const std::string& path);
+
 } // namespace beltsim::test

@@ -27,6 +27,7 @@ TEST(BeltCommand, WritesProfilesFieldsPlotAndSummary)
   EXPECT_GT(s["max_wing_rotation_deg"].get<double>(), 0);
   for (const char* file : {"belt.vtu", "belt.pvd", "belt_profiles.h5", "summary.json"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / file)) << file;
+  EXPECT_TRUE(is_png(dir + "/belt_profiles.png")) << r.err; // the install step's matplotlib
 }
 
 // Flat, bending-free belt: mid-span sag q a^2 / (8 T) within 2 %, with every
