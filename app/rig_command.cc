@@ -247,7 +247,7 @@ void RigCommand::report(const Summary& summary) const
     if (results.profile.distance[b] < trough_.loaded_wing_length)
       std::printf("  %10.3f %10.0f %12.0f\n", results.profile.distance[b], results.profile.open[b],
                   results.profile.closed[b]);
-  std::printf("  %-40s %10s %21s  %s\n", "paper finding", "value", "paper's range", "met");
+  std::printf("  %-40s %10s %21s %-3s %s\n", "paper finding", "value", "paper's range", "", "met");
   for (const rig::Finding& f : summary.findings) {
     const char* unit = f.unit == "1" ? "" : f.unit.c_str();
     std::snprintf(line, sizeof line, "  %-40s %10.4g %10.4g - %-8.4g %-3s %s\n", f.name.c_str(),

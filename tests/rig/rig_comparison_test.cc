@@ -1,11 +1,13 @@
 // The three 10 mm CI cases against what their seed-to-seed spread lets them show
 // (docs/validation.md, "Seed-to-seed spread of the 10 mm CI cases": seeds 49979687, 1 and 2).
-// - The summary's quantities lie within 3 standard deviations of their three-seed mean; the
-//   deviation is pooled over the three materials as a fraction of the mean.
-// - A paper finding is asserted met where the material's three-seed mean +- 3 standard
-//   deviations lies inside the paper's range.  The others (the closed peak's window for all,
-//   magnetite's open maximum, ...) are printed, never asserted either way: 10 mm spheres do not
-//   decide them, and scripts/validate_rig.sh judges them at the paper's resolution.
+// The spread is the standard deviation (SD) of the three seeds, pooled over the three materials
+// (6 degrees of freedom; as a fraction of the mean, or in metres for positions).  4.3 SD is the
+// 99 % prediction interval of one new packing: t(6, 0.995) sqrt(1 + 1/3).
+// - The summary's quantities lie within 4.3 SD of their three-seed mean.
+// - A paper finding is asserted met where every seed met it and the material's three-seed mean
+//   +- 4.3 SD lies inside the paper's range.  The others (the closed peak's window, the open
+//   maximum, ...) are printed, never asserted either way: 10 mm spheres do not decide them, and
+//   scripts/validate_rig.sh judges them at the paper's resolution.
 // The cases run once for the whole executable (SetUpTestSuite), which is why CMake registers it
 // as one ctest entry.
 #include "tests/app/run_beltsim.h"
@@ -26,27 +28,27 @@ struct Reference
 {
   const char* pointer; // into the JSON summary
   std::map<std::string, double> mean;
-  double tolerance; // 3 x the pooled seed standard deviation, as a fraction of the mean
+  double tolerance; // 4.3 pooled seed SD, as a fraction of the mean
 };
 
 const std::vector<Reference> references = {
-    {"/particles", {{"river_sand", 2319}, {"gravel", 2228}, {"magnetite", 2525}}, 0.010},
-    {"/bulk_density", {{"river_sand", 1311}, {"gravel", 1318}, {"magnetite", 1685}}, 0.010},
-    {"/open_mean_pressure_Pa", {{"river_sand", 446}, {"gravel", 438}, {"magnetite", 716}}, 0.13},
+    {"/particles", {{"river_sand", 2319}, {"gravel", 2228}, {"magnetite", 2525}}, 0.014},
+    {"/bulk_density", {{"river_sand", 1311}, {"gravel", 1318}, {"magnetite", 1685}}, 0.014},
+    {"/open_mean_pressure_Pa", {{"river_sand", 446}, {"gravel", 438}, {"magnetite", 716}}, 0.19},
     {"/closed_mean_pressure_Pa",
      {{"river_sand", 1665}, {"gravel", 1427}, {"magnetite", 2665}},
-     0.10},
-    {"/pads/bottom/open_mean_Pa", {{"river_sand", 656}, {"gravel", 646}, {"magnetite", 968}}, 0.25},
+     0.14},
+    {"/pads/bottom/open_mean_Pa", {{"river_sand", 656}, {"gravel", 646}, {"magnetite", 968}}, 0.35},
     {"/pads/bottom/closed_mean_Pa",
      {{"river_sand", 2206}, {"gravel", 2167}, {"magnetite", 3174}},
-     0.22},
-    {"/pads/top/open_mean_Pa", {{"river_sand", 380}, {"gravel", 366}, {"magnetite", 704}}, 0.30},
+     0.31},
+    {"/pads/top/open_mean_Pa", {{"river_sand", 380}, {"gravel", 366}, {"magnetite", 704}}, 0.42},
     {"/pads/top/closed_mean_Pa",
      {{"river_sand", 1435}, {"gravel", 1192}, {"magnetite", 3015}},
-     0.22},
+     0.32},
 };
 
-// The findings whose three-seed band lies inside the paper's range, per material.
+// The findings the seed spread resolves, per material.
 const std::set<std::string> shared = {"open minimum at the free-surface edge",
                                       "closed mean below KH passive",
                                       "pad spectra at the drive frequency"};
@@ -56,13 +58,11 @@ std::set<std::string> with_shared(std::set<std::string> s)
   return s;
 }
 const std::map<std::string, std::set<std::string>> resolved = {
-    {"river_sand", with_shared({"open max in 0.5-1.2 kPa", "open mean / KH active within 35 %",
-                                "open peak in the lower half", "top below bottom pad, open",
+    {"river_sand", with_shared({"open mean / KH active within 35 %", "top below bottom pad, open",
                                 "top below bottom pad, closed"})},
-    {"gravel", with_shared({"open max in 0.5-1.2 kPa", "top below bottom pad, open",
-                            "top below bottom pad, closed"})},
-    {"magnetite", with_shared({"open mean / KH active within 35 %", "open peak in the lower half",
-                               "closed mean below half of KH passive"})},
+    {"gravel", with_shared({"top below bottom pad, open", "top below bottom pad, closed"})},
+    {"magnetite",
+     with_shared({"open mean / KH active within 35 %", "closed mean below half of KH passive"})},
 };
 
 class RigComparison : public ::testing::Test

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <numbers>
 
 namespace beltsim::dem {
 
@@ -52,21 +53,30 @@ TEST(SjkrCohesion, SphereSettlesWhereHertzBalancesTheCohesiveForce)
 
 TEST(SjkrCohesion, OffByDefault)
 {
-  // A sphere pressed slightly into a plane, without gravity: with the default pair properties
-  // the Hertz force pushes it off and it leaves; with cohesion it stays, since at small
-  // overlaps the attraction k_c pi 2 r d outgrows the Hertz force ~ d^(3/2).
-  const double r = 2.5e-3;
-  const auto leaves = [&](const PairProperties& pair) {
-    DemSystem dem(test::quiet_settings(1e-6), test::single_material(pair));
+  // A sphere pressed d0 into a plane, without gravity or damping (e = 1), with the default
+  // cohesion: it leaves with the Hertz energy stored at the start, W = 8/15 E* sqrt(r) d0^(5/2).
+  // Cohesion would keep k_c pi (r d0^2 - d0^3 / 3) of it, a fraction 2.1e-5 per J/m^3 of k_c.
+  const double r = 2.5e-3, d0 = 1e-4 * r, youngs = 5e7, poisson = 0.3, density = 2590.0;
+  const double youngs_eff = youngs / (2.0 * (1.0 - poisson * poisson));
+  const double mass = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const auto exit_speed = [&](const PairProperties& pair) {
+    DemSystem dem(test::quiet_settings(1e-6),
+                  test::single_material(pair, youngs, poisson, density));
     dem.walls().add_plane({Vec3::Zero(), Vec3::UnitZ(), 0, Vec3::Zero()});
-    dem.add_particle(Vec3(0, 0, r * (1.0 - 1e-4)), r, 0);
+    dem.add_particle(Vec3(0, 0, r - d0), r, 0);
     dem.run(20000);
-    return dem.particles().x[0].z() > r && dem.particles().v[0].z() > 0.0;
+    return dem.particles().x[0].z() > r ? dem.particles().v[0].z() : 0.0;
   };
-  EXPECT_TRUE(leaves(PairProperties{}));
-  PairProperties cohesive;
-  cohesive.cohesion_energy_density = 2e5;
-  EXPECT_FALSE(leaves(cohesive)); // the same start with the weakest cohesion of the test above
+  PairProperties elastic;
+  elastic.restitution = 1.0;
+  const double stored = 8.0 / 15.0 * youngs_eff * std::sqrt(r) * std::pow(d0, 2.5);
+  const double v = exit_speed(elastic);
+  // Velocity Verlet's energy error over the release, measured: 5.6e-7 of W.  Four times that
+  // would still reveal k_c = 0.1 J/m^3; real SJKR values are 1e3-1e6.
+  EXPECT_NEAR(0.5 * mass * v * v, stored, 2e-6 * stored);
+  PairProperties cohesive = elastic;
+  cohesive.cohesion_energy_density = 2e5; // the weakest cohesion of the test above
+  EXPECT_EQ(exit_speed(cohesive), 0.0);   // held: it never leaves the plane
 }
 
 } // namespace beltsim::dem
