@@ -23,8 +23,13 @@ TEST(BeltCommand, WritesProfilesFieldsPlotAndSummary)
   for (const char* key :
        {"midspan_sag_m", "max_wing_rotation_deg", "n_dofs", "factorize_s", "solve_s"})
     EXPECT_TRUE(s.contains(key)) << key;
+  // Below the sag of a string under the same load and tension, q a^2 / (8 T): bending and the
+  // trough only stiffen the belt (measured: 0.24 of it on this mesh).
+  const double q = -s["applied_load_N"][2].get<double>() / 1.2; // over the 1.2 m idler spacing
+  const double string_sag = q * 1.2 * 1.2 / (8.0 * s["effective_tension_N"].get<double>());
   EXPECT_GT(s["midspan_sag_m"].get<double>(), 0);
-  EXPECT_GT(s["max_wing_rotation_deg"].get<double>(), 0);
+  EXPECT_LT(s["midspan_sag_m"].get<double>(), string_sag);
+  EXPECT_GT(s["max_wing_rotation_deg"].get<double>(), 0); // the wings open under the load
   for (const char* file : {"belt.vtu", "belt.pvd", "belt_profiles.h5", "summary.json"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / file)) << file;
   EXPECT_TRUE(is_png(dir + "/belt_profiles.png")) << r.err; // the install step's matplotlib
