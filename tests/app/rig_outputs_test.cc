@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <regex>
 
 using beltsim::test::fresh_directory;
@@ -41,6 +42,11 @@ TEST(RigOutputs, SnapshotsAndDemTimeSeriesOpenAndAgreeWithTheSummary)
   EXPECT_TRUE(fs::exists(fs::path(dir) / "walls.pvd"));
   for (const char* png : {"pad_traces.png", "load_profiles.png"}) // the install step's matplotlib
     EXPECT_TRUE(beltsim::test::is_png(dir + "/" + png)) << png << "\n" << run.err;
+
+  // The fill's mass is that of its spheres: 10 mm at 2590 kg/m^3 (cases/materials/river_sand*).
+  const double sphere_mass = 2590.0 * std::numbers::pi / 6.0 * 1e-6;
+  const double fill_mass = summary["particles"].get<double>() * sphere_mass;
+  EXPECT_NEAR(summary["fill_mass_kg"].get<double>(), fill_mass, 1e-12 * fill_mass);
 
   // Particles that left the box after the fill are the difference between fill and end.
   const auto lost = summary["particles_lost"].get<std::size_t>();
