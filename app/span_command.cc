@@ -43,6 +43,20 @@ std::vector<double> both(const std::array<std::vector<double>, 2>& w)
   return out;
 }
 
+// Peak-to-peak amplitude of a profile's first harmonic along the span, 4 |sum v_b e^(-2 pi i b/n)|
+// / n: the swing of a state that varies once per span, from every bin rather than from the two
+// noisiest (max - min).  Its standard error is 2 sqrt(2 / n) of one bin's.
+double first_harmonic_swing(const std::vector<double>& v)
+{
+  const double n = static_cast<double>(v.size());
+  double re = 0.0, im = 0.0;
+  for (std::size_t b = 0; b < v.size(); ++b) {
+    re += v[b] * std::cos(2.0 * std::numbers::pi * b / n);
+    im -= v[b] * std::sin(2.0 * std::numbers::pi * b / n);
+  }
+  return 4.0 * std::hypot(re, im) / n;
+}
+
 // Smoothed over three neighbouring bins, periodic: one bin of noise is not a state switch.
 std::vector<double> smoothed(const std::vector<double>& v)
 {
@@ -241,6 +255,9 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"switch_position_fraction", switch_fraction(k, k_rigid, 3.0 * k_error)},
       {"pressure_switch_position_fraction", switch_fraction(pressure, p_mean, 3.0 * p_error)},
       {"lateral_ratio_standard_error", k_error},
+      {"lateral_ratio_swing", first_harmonic_swing(k)},
+      {"lateral_ratio_swing_standard_error",
+       2.0 * std::sqrt(3.0) * k_error * std::sqrt(2.0 / static_cast<double>(k.size()))},
       {"wing_pressure_standard_error_Pa", p_error},
       {"active_min_pressure_Pa", p_min},
       {"passive_max_pressure_Pa", p_max},
@@ -345,7 +362,9 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
   grid.point_data.push_back(std::move(k));
   output::write_vtu(dir / "span_particles.vtu", grid);
   output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-  output::run_plot_script("plot_span.py", {(dir / "span.h5").string(), dir.string()});
+  output::run_plot_script(
+      "plot_span.py", {(dir / "span.h5").string(), dir.string()},
+      {dir / "span_states.png", dir / "span_belt.png", dir / "span_convergence.png"});
 
   char line[200];
   std::printf("Span: %s, a = %.2f m, %s coupling, %s after %d iterations\n",

@@ -39,7 +39,7 @@ struct CouplingSettings
   double ramp_time = 0.05;      // a new shape blends into the DEM belt over this [s]
   double tolerance = 0.02;      // on the relative changes of belt displacement and load [-]
   int max_iterations = 8;
-  long stagger_steps = 500; // staggered: DEM steps per FE solve
+  long stagger_steps = 5000; // staggered: DEM steps per FE solve
 };
 
 struct SpanSettings

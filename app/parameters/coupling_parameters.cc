@@ -38,8 +38,9 @@ void CouplingParameters::declare(dealii::ParameterHandler& prm)
                    "net of the window-to-window noise.");
   declare_quantity(prm, "max iterations", "8", Integer(1, 1000), "-",
                    "Coupling iterations (DEM windows); unconverged after them: exit 1.");
-  declare_quantity(prm, "stagger steps", "500", Integer(1, 100000000), "-",
-                   "staggered: DEM steps between FE solves.");
+  declare_quantity(prm, "stagger steps", "5000", Integer(1, 100000000), "-",
+                   "staggered: DEM steps between FE solves; at least about 0.1 s of simulated "
+                   "time, or the bed's inertia drives the belt into oscillation.");
   declare_quantity(prm, "speed ramp time", "0.2", Double(0, 100), "s",
                    "After the fill the belt speed rises from 0 to belt/speed over this time.");
   declare_quantity(prm, "bins along", "20", Integer(2, 10000), "-",

@@ -87,26 +87,25 @@ TEST(Span, ActiveAndPassiveStatesEmergeAlongTheSpan)
   EXPECT_LE(x, 0.9);
 }
 
-// 2b. Half the tension: the belt sags further, and the K swing around the rigid state grows.
-TEST(Span, TheStateSwingGrowsAsTheTensionFalls)
+// 2b. Half the tension: the belt sags further and the state swings further from active to
+//     passive.  On the 1.2 m span: at 0.6 m the belt's own bending carries much of the load and
+//     halving T moved the sag by 15 % only, the K swing by 1.5 of its standard errors.  The
+//     swing is the first harmonic's peak-to-peak (every bin counts, not the two noisiest).
+TEST(SpanTension, TheStateSwingGrowsAsTheTensionFalls)
 {
-  const nlohmann::json& full = span_run("steady").summary;
-  const nlohmann::json& half = span_run("half_tension", "--set belt/tension=1250").summary;
-  const auto swing = [](const nlohmann::json& s) {
-    const std::vector<double> k = values(s, "lateral_ratio_profile");
-    return *std::max_element(k.begin(), k.end()) - *std::min_element(k.begin(), k.end());
-  };
-  // On the CI case's short span the belt's bending carries much of the load, so the sag grows
-  // far less than a string's 1/T (4.2 against 3.7 mm as measured); it must grow beyond noise.
+  const std::string long_span = "--set 'span/idler spacing=1.2' --set 'coupling/bins along=20' ";
+  const nlohmann::json& full =
+      span_run("long_full", long_span + "--set belt/tension=10000").summary;
+  const nlohmann::json& half = span_run("long_half", long_span + "--set belt/tension=5000").summary;
   const auto sag_noise = [](const nlohmann::json& s) {
     return s.at("history").back().at("displacement_noise").get<double>() *
            s.at("midspan_sag_m").get<double>();
   };
   EXPECT_GT(number(half, "midspan_sag_m") - number(full, "midspan_sag_m"),
             3 * std::hypot(sag_noise(half), sag_noise(full)));
-  EXPECT_GT(swing(half) - swing(full),
-            3 * std::hypot(number(half, "lateral_ratio_standard_error"),
-                           number(full, "lateral_ratio_standard_error")));
+  EXPECT_GT(number(half, "lateral_ratio_swing") - number(full, "lateral_ratio_swing"),
+            3 * std::hypot(number(half, "lateral_ratio_swing_standard_error"),
+                           number(full, "lateral_ratio_swing_standard_error")));
 }
 
 // 3. Convergence: below tolerance before the iteration limit, and the same sag from a cautious
@@ -191,7 +190,9 @@ TEST(Span, ContinuesFromItsRestartFile)
   ASSERT_EQ(stopped.exit_code, 1) << stopped.err;
   EXPECT_FALSE(stopped.summary().at("converged").get<bool>());
   EXPECT_EQ(stopped.summary().at("iterations").get<int>(), 2);
-  for (const char* file : {"summary.json", "span.h5", "restart.bin", "belt.pvd", "particles.pvd"})
+  for (const char* file :
+       {"summary.json", "span.h5", "restart.bin", "belt.pvd", "particles.pvd", "span_particles.vtu",
+        "span_states.png", "span_belt.png", "span_convergence.png"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(first) / file)) << file;
   const ProcessResult continued =
       run_beltsim("span " + ci_case + " --set threads=1 --set 'restart/file=" + first +
