@@ -1,0 +1,177 @@
+#include "diagnosis/cell_estimate.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace beltsim::diagnosis {
+namespace {
+
+struct Slope
+{
+  double value = 0.0;
+  double variance = 0.0;
+};
+
+// Least-squares slope of y over t and its variance s^2 / Sxx.
+Slope regression_slope(const std::vector<double>& t, const std::vector<double>& y)
+{
+  const std::size_t n = t.size();
+  const double tm = std::accumulate(t.begin(), t.end(), 0.0) / n;
+  const double ym = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxx += (t[i] - tm) * (t[i] - tm);
+    sxy += (t[i] - tm) * (y[i] - ym);
+  }
+  if (n < 3 || sxx <= 0.0)
+    return {0.0, 0.0};
+  const double b = sxy / sxx;
+  double sse = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = y[i] - ym - b * (t[i] - tm);
+    sse += e * e;
+  }
+  return {b, sse / (n - 2) / sxx};
+}
+
+// Mean and variance of the mean of each cell over the rows, and each row's pad means.
+struct RowStatistics
+{
+  std::vector<double> mean, variance_of_mean;
+};
+
+RowStatistics row_statistics(const CycleCells& cells, const std::vector<std::size_t>& rows)
+{
+  const std::size_t n_cells = static_cast<std::size_t>(cells.pads) * cells.bins;
+  const double n = static_cast<double>(rows.size());
+  RowStatistics s{std::vector<double>(n_cells, 0.0), std::vector<double>(n_cells, 0.0)};
+  for (std::size_t r : rows)
+    for (std::size_t k = 0; k < n_cells; ++k)
+      s.mean[k] += cells.value[r][k] / n;
+  if (rows.size() < 2)
+    return s;
+  for (std::size_t r : rows)
+    for (std::size_t k = 0; k < n_cells; ++k) {
+      const double d = cells.value[r][k] - s.mean[k];
+      s.variance_of_mean[k] += d * d / (n - 1) / n;
+    }
+  return s;
+}
+
+// Per pad: the cycle mean of every row over its bins, and its regression on cycle time.
+std::vector<Slope> drifts(const CycleCells& cells, const std::vector<std::size_t>& rows)
+{
+  std::vector<Slope> out;
+  for (int p = 0; p < cells.pads; ++p) {
+    std::vector<double> t, y;
+    for (std::size_t r : rows) {
+      const auto first = cells.value[r].begin() + p * cells.bins;
+      t.push_back(cells.time[r]);
+      y.push_back(std::accumulate(first, first + cells.bins, 0.0) / cells.bins);
+    }
+    out.push_back(regression_slope(t, y));
+  }
+  return out;
+}
+
+std::vector<std::size_t> all_rows(const CycleCells& cells)
+{
+  std::vector<std::size_t> rows(cells.rows());
+  std::iota(rows.begin(), rows.end(), 0);
+  return rows;
+}
+
+} // namespace
+
+CellEstimate recording_estimate(const CycleCells& cells, const std::vector<std::size_t>& rows)
+{
+  if (rows.size() < 3)
+    throw std::invalid_argument("a recording needs at least 3 complete cycles, found " +
+                                std::to_string(rows.size()));
+  const RowStatistics s = row_statistics(cells, rows);
+  CellEstimate out{s.mean, s.variance_of_mean, std::vector<double>(s.mean.size() + cells.pads)};
+  const int half = variance_smoothing_bins / 2;
+  for (int p = 0; p < cells.pads; ++p)
+    for (int b = 0; b < cells.bins; ++b) {
+      double sum = 0.0;
+      for (int j = -half; j <= half; ++j)
+        sum += s.variance_of_mean[p * cells.bins + (b + j + cells.bins) % cells.bins];
+      out.variance[p * cells.bins + b] = sum / (2 * half + 1);
+    }
+  for (const Slope& d : drifts(cells, rows)) {
+    out.mean.push_back(d.value);
+    out.variance.push_back(d.variance);
+  }
+  return out;
+}
+
+CellEstimate recording_estimate(const CycleCells& cells)
+{
+  return recording_estimate(cells, all_rows(cells));
+}
+
+CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
+{
+  if (seeds.empty())
+    throw std::invalid_argument("simulation_estimate: no seeds");
+  const int pads = seeds.front().pads, bins = seeds.front().bins;
+  const std::size_t n_cells = static_cast<std::size_t>(pads) * bins;
+  const double m = static_cast<double>(seeds.size());
+  std::vector<RowStatistics> per_seed;
+  std::vector<std::vector<Slope>> seed_drifts;
+  for (const CycleCells& s : seeds) {
+    if (s.rows() < 3)
+      throw std::invalid_argument("a simulation needs at least 3 complete cycles, found " +
+                                  std::to_string(s.rows()));
+    per_seed.push_back(row_statistics(s, all_rows(s)));
+    seed_drifts.push_back(drifts(s, all_rows(s)));
+  }
+  CellEstimate out{std::vector<double>(n_cells + pads, 0.0),
+                   std::vector<double>(n_cells + pads, 0.0),
+                   std::vector<double>(n_cells + pads, 0.0)};
+  for (const RowStatistics& s : per_seed)
+    for (std::size_t k = 0; k < n_cells; ++k)
+      out.mean[k] += s.mean[k] / m;
+  for (const auto& d : seed_drifts)
+    for (int p = 0; p < pads; ++p)
+      out.mean[n_cells + p] += d[p].value / m;
+  // Seed-to-seed spread pooled over a pad's bins, and over the pads relative to the square of
+  // their level: with three seeds one cell's spread has two degrees of freedom, one pad's
+  // packing offset too, and a z-score divided by such a spread has no variance.
+  std::vector<double> between(pads, 0.0), within(pads, 0.0), level(pads, 0.0);
+  double between_sum = 0.0, within_sum = 0.0, level_sum = 0.0;
+  for (int p = 0; p < pads; ++p) {
+    for (int b = 0; b < bins; ++b) {
+      const std::size_t k = p * bins + b;
+      level[p] += out.mean[k] * out.mean[k] / bins;
+      for (const RowStatistics& s : per_seed) {
+        if (m > 1)
+          between[p] += (s.mean[k] - out.mean[k]) * (s.mean[k] - out.mean[k]) / (m - 1) / bins;
+        within[p] += s.variance_of_mean[k] / m / bins;
+      }
+    }
+    between_sum += between[p];
+    within_sum += within[p];
+    level_sum += level[p];
+  }
+  for (int p = 0; p < pads; ++p) {
+    const double share = level_sum > 0.0 ? level[p] / level_sum : 1.0 / pads;
+    for (int b = 0; b < bins; ++b) {
+      out.variance[p * bins + b] = std::max(share * between_sum, within[p]) / m;
+      out.packing[p * bins + b] = std::max(0.0, share * (between_sum - within_sum));
+    }
+    double drift_between = 0.0, drift_within = 0.0;
+    for (const auto& d : seed_drifts) {
+      if (m > 1)
+        drift_between +=
+            (d[p].value - out.mean[n_cells + p]) * (d[p].value - out.mean[n_cells + p]) / (m - 1);
+      drift_within += d[p].variance / m;
+    }
+    out.variance[n_cells + p] = std::max(drift_between, drift_within) / m;
+    out.packing[n_cells + p] = std::max(0.0, drift_between - drift_within);
+  }
+  return out;
+}
+
+} // namespace beltsim::diagnosis

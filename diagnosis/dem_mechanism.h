@@ -1,0 +1,52 @@
+#pragma once
+// A mechanism of the granular material or its walls, whose signature only a simulation gives:
+// the runs with the parameter changed by `step` minus the runs as they are, seed by seed.  Both
+// sets use the same seeds and so the same packings (common random numbers): seed noise cancels
+// in the difference, and only the mechanism's effect remains.
+
+#include "diagnosis/mechanism.h"
+
+#include <string>
+#include <vector>
+
+namespace beltsim::diagnosis {
+
+// What a perturbed run changes: the parameter (a .prm path, or for size_spread the documented
+// name `material/size spread`, the half-width of a uniform diameter distribution as a fraction
+// of the diameter) and by how much.
+struct DemPerturbation
+{
+  MechanismKind kind;
+  std::string parameter;
+  std::string unit;
+  double step;
+};
+
+// The perturbation of a DEM mechanism; throws std::invalid_argument for a trace mechanism.
+DemPerturbation dem_perturbation(MechanismKind kind);
+
+class DemMechanism : public Mechanism
+{
+public:
+  // `base` and `perturbed` hold one PadTraces per seed, sampled at the same times.
+  DemMechanism(DemPerturbation perturbation, double reference, std::vector<PadTraces> base,
+               std::vector<PadTraces> perturbed);
+
+  MechanismKind kind() const override { return p_.kind; }
+  std::string parameter() const override { return p_.parameter; }
+  std::string unit() const override { return p_.unit; }
+  double reported(double u) const override { return reference_ + u; }
+  double step() const override { return p_.step; }
+  // No further than three steps from the runs: the response is linear between them.
+  double lower() const override;
+  double upper() const override { return 3.0 * p_.step; }
+  // p' = p + (u / step) (p_perturbed - p_base) of this seed, sample by sample.
+  PadTraces apply(const PadTraces& pads, std::size_t seed, double u) const override;
+
+private:
+  DemPerturbation p_;
+  double reference_;
+  std::vector<PadTraces> base_, perturbed_;
+};
+
+} // namespace beltsim::diagnosis

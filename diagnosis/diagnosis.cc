@@ -1,0 +1,359 @@
+#include "diagnosis/diagnosis.h"
+
+#include "diagnosis/alignment.h"
+#include "diagnosis/cycle_cells.h"
+#include "diagnosis/distributions.h"
+#include "diagnosis/mechanism_fit.h"
+#include "diagnosis/noise_frame.h"
+#include "diagnosis/score_test.h"
+#include "diagnosis/simulation_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace beltsim::diagnosis {
+namespace {
+
+const double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Full-layout indices of the phase cells of `pads`, then of their drift cells: the order of
+// select_pads' compact layout.
+std::vector<std::size_t> cell_index(int n_pads, int bins, const std::vector<int>& pads)
+{
+  std::vector<std::size_t> out;
+  for (int p : pads)
+    for (int b = 0; b < bins; ++b)
+      out.push_back(static_cast<std::size_t>(p) * bins + b);
+  for (int p : pads)
+    out.push_back(static_cast<std::size_t>(n_pads) * bins + p);
+  return out;
+}
+
+// The direction of a shift of the recording's phase: d(simulated cell)/d(phase), by central
+// differences over the bins; zero for the drift cells.  The alignment fixes the phase from the
+// fundamental, so residual lag of the whole trace is not a candidate's doing.
+Eigen::MatrixXd phase_shift_direction(const CellEstimate& sim, int n_pads, int bins,
+                                      const std::vector<std::size_t>& index)
+{
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(index.size()), 1);
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    const std::size_t c = index[k];
+    if (c >= static_cast<std::size_t>(n_pads) * bins)
+      continue;
+    const std::size_t p = c / bins, b = c % bins;
+    x(k, 0) = (sim.mean[p * bins + (b + 1) % bins] - sim.mean[p * bins + (b + bins - 1) % bins]) *
+              bins / 2.0;
+  }
+  return x;
+}
+
+std::vector<double> difference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  std::vector<double> d(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    d[k] = a[k] - b[k];
+  return d;
+}
+
+// Sum of squares over the first `phase_cells` entries of a - b.
+double squares(const std::vector<double>& a, const std::vector<double>& b, std::size_t phase_cells)
+{
+  double s = 0.0;
+  for (std::size_t k = 0; k < phase_cells; ++k)
+    s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+// The p-value of a score test whose recording part of the variance comes from the cycles
+// themselves: the projection e'W(y_c - y_mean) of each cycle's deviation carries every
+// correlation between the cells of a cycle (AR noise across bins, gain jitter across pads),
+// which the whitening's diagonal recording variance leaves out.  The statistic e'r is then
+// t-distributed with cycles - 1 degrees of freedom.
+double robust_score_p(const ProjectedFrame& frame, const Eigen::VectorXd& residual,
+                      const Eigen::VectorXd& e, const CycleCells& cycles, const CellEstimate& rec)
+{
+  const Eigen::VectorXd w = frame.weights(e);
+  const std::size_t n_phase = static_cast<std::size_t>(cycles.pads) * cycles.bins;
+  const double n = static_cast<double>(cycles.rows());
+  double model = 0.0, empirical = 0.0;
+  for (std::size_t k = 0; k < rec.variance.size(); ++k) {
+    const double part = w(k) * w(k) * rec.variance[k];
+    model += part;
+    if (k >= n_phase)
+      empirical += part; // drift cells: one regression per recording, no per-cycle value
+  }
+  for (const std::vector<double>& row : cycles.value) {
+    double s = 0.0;
+    for (std::size_t k = 0; k < n_phase; ++k)
+      s += w(k) * (row[k] - rec.mean[k]);
+    empirical += s * s / (n * (n - 1.0));
+  }
+  const double t = e.dot(residual);
+  const double variance = std::max(1e-12, 1.0 - model + empirical);
+  return f1_survival(t * t / variance, n - 1.0);
+}
+
+std::string cell_name(std::size_t cell, const std::vector<std::string>& pads, int bins)
+{
+  const std::size_t n_phase = pads.size() * bins;
+  char buffer[160];
+  if (cell >= n_phase)
+    std::snprintf(buffer, sizeof buffer, "the drift of %s", pads[cell - n_phase].c_str());
+  else
+    std::snprintf(buffer, sizeof buffer, "%s, phase %.2f-%.2f", pads[cell / bins].c_str(),
+                  static_cast<double>(cell % bins) / bins,
+                  static_cast<double>(cell % bins + 1) / bins);
+  return buffer;
+}
+
+// Where two projected signatures differ most, and how much longer a recording would need to be
+// for their chi^2 to differ by 9 if `a` were the cause at the size seen (LM of a).
+std::string separating_measurement(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double lm,
+                                   const std::vector<std::string>& pads, int bins)
+{
+  const double cos = signature_cosine(a, b);
+  const Eigen::VectorXd d = a.normalized() - (cos < 0.0 ? -1.0 : 1.0) * b.normalized();
+  Eigen::Index at = 0;
+  d.cwiseAbs().maxCoeff(&at);
+  const double dlm = lm * (1.0 - cos * cos);
+  char buffer[320];
+  std::snprintf(buffer, sizeof buffer,
+                "they differ most at %s; a recording about %.0f times as long (or a pad or load "
+                "level where they differ more) would separate them",
+                cell_name(static_cast<std::size_t>(at), pads, bins).c_str(),
+                std::ceil(dlm > 0.0 ? std::max(1.0, 9.0 / dlm) : 1e6));
+  return buffer;
+}
+
+std::string format_windows(const std::vector<LocatedWindow>& located)
+{
+  if (located.empty())
+    return "no single window (|z| > 3)";
+  std::vector<LocatedWindow> w = located;
+  std::sort(w.begin(), w.end(),
+            [](const auto& x, const auto& y) { return std::abs(x.max_z) > std::abs(y.max_z); });
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, "%s, phase %.2f-%.2f (%s, z = %.1f)", w[0].pad.c_str(),
+                w[0].phase_start, w[0].phase_end, w[0].kind.c_str(), w[0].max_z);
+  std::string s = buffer;
+  if (w.size() > 1)
+    s += " and " + std::to_string(w.size() - 1) + " more window" + (w.size() > 2 ? "s" : "");
+  return s;
+}
+
+} // namespace
+
+Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& settings)
+{
+  const int n_pads = static_cast<int>(input.pads.size());
+  const int bins = settings.phase_bins;
+  if (n_pads == 0 || input.recording.size() != input.pads.size())
+    throw std::invalid_argument("diagnose: one recorded series per pad is needed");
+  if (input.simulation.empty())
+    throw std::invalid_argument("diagnose: no simulated seeds");
+  for (const PadTraces& s : input.simulation)
+    if (s.size() != input.pads.size())
+      throw std::invalid_argument("diagnose: every seed needs one series per pad");
+  Diagnosis out;
+
+  // 1. Align, 2. noise model.
+  out.recording_clock = align_recording(input.recording, input.simulation, input.simulation_clock,
+                                        settings.discarded_cycles, settings.frequency_range);
+  const CycleCells rec_cells = cycle_cells(input.recording, out.recording_clock, bins);
+  out.cycles = static_cast<int>(rec_cells.rows());
+  const SimulationModel model(input.simulation, input.simulation_clock, bins);
+  const CellEstimate rec = recording_estimate(rec_cells);
+  const CellEstimate& base = model.base();
+  const std::size_t n_cells = rec.mean.size();
+  const std::size_t n_phase = static_cast<std::size_t>(n_pads) * bins;
+
+  // 3. Locate.
+  std::vector<std::size_t> all(n_cells);
+  std::iota(all.begin(), all.end(), 0);
+  const Eigen::MatrixXd shift = phase_shift_direction(base, n_pads, bins, all);
+  out.z = z_scores(rec, base);
+  out.global = global_test(rec_cells, base, shift);
+  out.located = locate_windows(out.z, rec, base, input.pads, bins);
+
+  // 5. Rank, on all cells, with the phase shift projected out.
+  const ProjectedFrame frame = noise_frame(rec.variance, base, all, bins, shift);
+  const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, base.mean));
+  std::vector<Eigen::VectorXd> signatures;
+  std::vector<Score> scores;
+  for (const Mechanism* m : input.mechanisms) {
+    signatures.push_back(projected_change(*m, model, all, frame, m->step()) / m->step());
+    scores.push_back(score_test(residual, signatures.back()));
+    // One-sided where the parameter is: a noise floor, hysteresis, creep or saturation the
+    // residual asks to be negative explains nothing.
+    const double step = scores.back().step;
+    if ((m->lower() >= 0.0 && step < 0.0) || (m->upper() <= 0.0 && step > 0.0))
+      scores.back().lm = 0.0;
+    out.detection_limits.emplace_back(m->name(), detection_limit(*m, model, all, frame));
+  }
+  std::vector<std::size_t> order(input.mechanisms.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return scores[a].lm > scores[b].lm; });
+  for (std::size_t k : order) {
+    const Mechanism& m = *input.mechanisms[k];
+    out.ranking.push_back(
+        {m.name(), scores[k].lm, m.reported(std::clamp(scores[k].step, m.lower(), m.upper()))});
+  }
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const double cos = signature_cosine(signatures[order[i]], signatures[order[j]]);
+      if (std::abs(cos) > settings.inseparable_cosine)
+        out.inseparable.push_back(
+            {out.ranking[i].mechanism, out.ranking[j].mechanism, cos,
+             separating_measurement(signatures[order[i]], signatures[order[j]], scores[order[i]].lm,
+                                    input.pads, bins)});
+    }
+
+  // The global test: the omnibus chi^2, or any candidate's score test, rejects "no mismatch".
+  // The omnibus test sees any difference but spreads its power over all cells; a score test
+  // sees one signature with all of it.  Bonferroni over the 1 + L tests keeps the level alpha.
+  double p_score = 1.0;
+  for (std::size_t k = 0; k < signatures.size(); ++k)
+    if (scores[k].lm > 0.0)
+      p_score = std::min(
+          p_score, robust_score_p(frame, residual, signatures[k].normalized(), rec_cells, rec));
+  const double tests = 2.0;
+  out.p_value = std::min(
+      1.0, tests * std::min(out.global.p_value, p_score * std::max<std::size_t>(1, scores.size())));
+  out.mismatch = out.p_value < settings.alpha;
+
+  // The verdict.
+  const double excess = out.global.chi2 - out.global.null_mean;
+  out.mechanism = "none";
+  const Mechanism* chosen = nullptr;
+  if (out.mismatch) {
+    out.mechanism = "unexplained";
+    if (!order.empty() && scores[order[0]].lm >= settings.explained_share * excess) {
+      chosen = input.mechanisms[order[0]];
+      out.mechanism = chosen->name();
+      for (const Inseparable& pair : out.inseparable)
+        if (pair.a == out.mechanism) {
+          // Parallel signatures, and the data favour the best by less than a z of 3 between
+          // them (LM_a - LM_b is their likelihood-ratio chi^2): it could be either.
+          const auto partner = std::find_if(out.ranking.begin(), out.ranking.end(),
+                                            [&](const auto& r) { return r.mechanism == pair.b; });
+          if (out.ranking.front().lm - partner->lm < settings.separation_lm) {
+            out.mechanism = "not_separable";
+            chosen = nullptr;
+          }
+        }
+    }
+  }
+
+  // 6. Fit on training cycles and pads; validate on held-out ones.
+  std::vector<long> cycles = rec_cells.cycle;
+  const int n = static_cast<int>(cycles.size());
+  const int n_held = std::max(3, static_cast<int>(std::lround(settings.heldout_share * n)));
+  const int n_train = n - n_held - settings.gap_cycles;
+  if (n_train < 3)
+    throw std::invalid_argument(
+        "the recording has " + std::to_string(n) + " complete cycles after the " +
+        std::to_string(settings.discarded_cycles) + " discarded; training (3), the gap (" +
+        std::to_string(settings.gap_cycles) + ") and the held-out block (3) need at least " +
+        std::to_string(6 + settings.gap_cycles));
+  const long train_end = cycles[n_train - 1] + 1, held_start = cycles[n - n_held];
+  const int held_pad = settings.heldout_pad >= 0 ? settings.heldout_pad : n_pads - 1;
+  if (held_pad >= n_pads)
+    throw std::invalid_argument("diagnose: held-out pad index out of range");
+  std::vector<int> train_pads;
+  for (int p = 0; p < n_pads; ++p)
+    if (p != held_pad || n_pads == 1)
+      train_pads.push_back(p);
+  out.heldout_pad = n_pads > 1 ? input.pads[held_pad] : "";
+
+  const CellEstimate sim_after = chosen ? [&] {
+    const CycleCells train =
+        select_pads(select_cycles(rec_cells, cycles.front(), train_end), train_pads);
+    const CellEstimate rec_train = recording_estimate(train);
+    const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
+    const ProjectedFrame train_frame = noise_frame(
+        rec_train.variance, base, index, bins, phase_shift_direction(base, n_pads, bins, index));
+    const MechanismFit fit = fit_mechanism(*chosen, model, index, rec_train.mean, train_frame);
+    out.parameter = chosen->parameter();
+    out.unit = chosen->unit();
+    out.estimate = chosen->reported(fit.u);
+    const double lo = chosen->reported(fit.low), hi = chosen->reported(fit.high);
+    out.ci_low = std::min(lo, hi);
+    out.ci_high = std::max(lo, hi);
+    return model.cells(chosen, fit.u);
+  }()
+                                      : base;
+  if (!chosen)
+    out.estimate = out.ci_low = out.ci_high = nan;
+
+  const CellEstimate held_cycles =
+      recording_estimate(select_cycles(rec_cells, held_start, cycles.back() + 1));
+  const double sq_before = squares(held_cycles.mean, base.mean, n_phase);
+  const double sq_after = squares(held_cycles.mean, sim_after.mean, n_phase);
+  out.heldout_cycles_rmse_before = std::sqrt(sq_before / n_phase);
+  out.heldout_cycles_rmse_after = std::sqrt(sq_after / n_phase);
+  double pad_before = 0.0, pad_after = 0.0;
+  if (n_pads > 1) {
+    const CellEstimate held_pad_cells = recording_estimate(
+        select_pads(select_cycles(rec_cells, cycles.front(), train_end), {held_pad}));
+    const std::vector<std::size_t> index = cell_index(n_pads, bins, {held_pad});
+    pad_before = squares(held_pad_cells.mean, pick(base.mean, index), bins);
+    pad_after = squares(held_pad_cells.mean, pick(sim_after.mean, index), bins);
+    out.heldout_pad_rmse_before = std::sqrt(pad_before / bins);
+    out.heldout_pad_rmse_after = std::sqrt(pad_after / bins);
+  }
+  const double n_held_cells = n_phase + (n_pads > 1 ? bins : 0);
+  out.heldout_rmse_before = std::sqrt((sq_before + pad_before) / n_held_cells);
+  out.heldout_rmse_after = std::sqrt((sq_after + pad_after) / n_held_cells);
+
+  // 7. The traces of the report.
+  for (int p = 0; p < n_pads; ++p) {
+    PadComparison c{input.pads[p], {}, {}, {}, {}};
+    for (int b = 0; b < bins; ++b) {
+      c.phase.push_back((b + 0.5) / bins);
+      c.recording.push_back(rec.mean[p * bins + b]);
+      c.before.push_back(base.mean[p * bins + b]);
+      c.after.push_back(sim_after.mean[p * bins + b]);
+    }
+    out.traces.push_back(std::move(c));
+  }
+
+  char buffer[600];
+  if (!out.mismatch) {
+    std::snprintf(buffer, sizeof buffer,
+                  "No mismatch: the recording agrees with the simulation within its noise "
+                  "(chi^2 = %.0f against %.0f expected, p = %.2f); the detection limits say "
+                  "what that rules out.",
+                  out.global.chi2, out.global.null_mean, out.p_value);
+  } else if (out.mechanism == "unexplained") {
+    std::snprintf(buffer, sizeof buffer,
+                  "Mismatch at %s, but no library mechanism explains it: the best, %s, explains "
+                  "%.0f %% of the excess chi^2.",
+                  format_windows(out.located).c_str(),
+                  out.ranking.empty() ? "none" : out.ranking[0].mechanism.c_str(),
+                  out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * out.ranking[0].lm / excess);
+  } else if (out.mechanism == "not_separable") {
+    std::snprintf(buffer, sizeof buffer,
+                  "Mismatch at %s, explained equally by %s and %s, which this recording cannot "
+                  "tell apart (cosine %.2f): %s.",
+                  format_windows(out.located).c_str(), out.inseparable[0].a.c_str(),
+                  out.inseparable[0].b.c_str(), out.inseparable[0].cosine,
+                  out.inseparable[0].separating.c_str());
+  } else {
+    std::snprintf(buffer, sizeof buffer,
+                  "Mismatch at %s: %s, %s = %.4g %s (95 %% CI %.4g to %.4g); the held-out RMSE "
+                  "falls from %.1f to %.1f Pa (%.0f %%).",
+                  format_windows(out.located).c_str(), out.mechanism.c_str(), out.parameter.c_str(),
+                  out.estimate, out.unit.c_str(), out.ci_low, out.ci_high, out.heldout_rmse_before,
+                  out.heldout_rmse_after,
+                  100.0 * (out.heldout_rmse_after / out.heldout_rmse_before - 1.0));
+  }
+  out.sentence = buffer;
+  return out;
+}
+
+} // namespace beltsim::diagnosis

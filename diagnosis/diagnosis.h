@@ -1,0 +1,86 @@
+#pragma once
+// `beltsim diagnose`'s method on plain traces (docs/diagnosis.md): align the recording, model
+// its noise, locate where it differs from the simulation, rank the candidate mechanisms by a
+// score test, fit the best one on training cycles and pads, and validate on held-out ones.
+
+#include "analysis/phase_average.h"
+#include "diagnosis/global_test.h"
+#include "diagnosis/located_windows.h"
+#include "diagnosis/mechanism.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace beltsim::diagnosis {
+
+struct DiagnosisSettings
+{
+  int phase_bins = 20;
+  int discarded_cycles = 1;        // of the recording, from its first sample
+  double frequency_range = 0.02;   // relative, about the simulation's drive frequency
+  double alpha = 0.01;             // of the global test
+  double inseparable_cosine = 0.9; // |cos| of two projected signatures above it: not separable
+  double separation_lm = 9.0;      // LM lead over such a partner that still names the best
+  double explained_share = 0.5;    // of the excess chi^2 the best candidate must explain
+  int gap_cycles = 1;              // between training and held-out cycles
+  double heldout_share = 0.3;      // of the recording's cycles, the last ones
+  int heldout_pad = -1;            // index into the pads; -1: the last
+};
+
+struct DiagnosisInput
+{
+  std::vector<std::string> pads;         // names, in the order of the traces
+  PadTraces recording;                   // one series per pad [s, Pa]
+  std::vector<PadTraces> simulation;     // per seed, one series per pad, from the oscillation
+  analysis::CycleClock simulation_clock; // of the simulation
+  std::vector<const Mechanism*> mechanisms;
+};
+
+struct RankedMechanism
+{
+  std::string mechanism;
+  double lm = 0.0;
+  double estimate = 0.0; // one Gauss-Newton step from today's model, in the parameter's units
+};
+
+struct Inseparable
+{
+  std::string a, b;
+  double cosine = 0.0;
+  std::string separating; // the measurement that would tell them apart
+};
+
+struct PadComparison
+{
+  std::string pad;
+  std::vector<double> phase, recording, before, after; // phase-bin means [Pa]
+};
+
+struct Diagnosis
+{
+  analysis::CycleClock recording_clock;
+  int cycles = 0;        // complete cycles of the recording used
+  GlobalTest global;     // the omnibus chi^2
+  double p_value = 1.0;  // of "no mismatch": the omnibus and the candidates' score tests
+  bool mismatch = false; // p_value < alpha
+  std::vector<double> z; // pad x bin cells, then drift cells
+  std::vector<LocatedWindow> located;
+  std::string mechanism; // a library name, "none", "unexplained" or "not_separable"
+  std::string parameter, unit;
+  double estimate = 0.0, ci_low = 0.0, ci_high = 0.0; // NaN unless a mechanism is named
+  std::vector<RankedMechanism> ranking;               // by LM, largest first
+  std::vector<Inseparable> inseparable;
+  std::vector<std::pair<std::string, double>> detection_limits; // in the parameter's units
+  std::string heldout_pad;
+  double heldout_rmse_before = 0.0, heldout_rmse_after = 0.0; // [Pa]
+  double heldout_cycles_rmse_before = 0.0, heldout_cycles_rmse_after = 0.0;
+  double heldout_pad_rmse_before = 0.0, heldout_pad_rmse_after = 0.0;
+  std::vector<PadComparison> traces;
+  std::string sentence; // place, physics, size and improvement
+};
+
+// Throws std::invalid_argument for input it cannot diagnose (too few cycles, mismatched pads).
+Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& settings);
+
+} // namespace beltsim::diagnosis

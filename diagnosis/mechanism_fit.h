@@ -1,0 +1,49 @@
+#pragma once
+// Step 6 of the diagnosis: the size of the chosen mechanism, and what the recording would have
+// shown of each.  Both compare the cells of the simulation with the mechanism applied against
+// the recording, whitened and with the fitted nuisance directions projected out, on a chosen
+// subset of the cells (the training cycles and pads for the fit).
+
+#include "diagnosis/cell_estimate.h"
+#include "diagnosis/mechanism.h"
+#include "diagnosis/score_test.h"
+#include "diagnosis/simulation_model.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace beltsim::diagnosis {
+
+// The entries `index` of `v`.
+std::vector<double> pick(const std::vector<double>& v, const std::vector<std::size_t>& index);
+
+// The cells `index` of the model's cells with the mechanism at u, minus the base simulation's,
+// whitened and projected.
+Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& model,
+                                 const std::vector<std::size_t>& index, const ProjectedFrame& frame,
+                                 double u);
+
+// The smallest change of u whose projected change has norm 3, i.e. that the score test would
+// show at z = 3, in the directions the mechanism's range allows; +inf if none within it.
+double detection_limit(const Mechanism& m, const SimulationModel& model,
+                       const std::vector<std::size_t>& index, const ProjectedFrame& frame);
+
+struct MechanismFit
+{
+  double u = 0.0;   // estimate
+  double low = 0.0; // 95 % confidence interval of u
+  double high = 0.0;
+  double chi2 = 0.0;   // at the estimate
+  std::size_t dof = 0; // cells - nuisance parameters - 1
+};
+
+// Starts from the Gauss-Newton step of the score test, then minimises chi^2(u) with the exact
+// operator (or the linear DEM response) on a bracket about it.  `recording` holds the recorded
+// cells in the order of `index`.  The interval is where chi^2
+// stays within 3.84 s^2 of its minimum, s^2 = max(1, chi2 / dof): the noise model's scale is
+// estimated, and where the fit leaves more than noise the interval widens accordingly.
+MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
+                           const std::vector<std::size_t>& index,
+                           const std::vector<double>& recording, const ProjectedFrame& frame);
+
+} // namespace beltsim::diagnosis

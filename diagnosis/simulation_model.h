@@ -1,0 +1,31 @@
+#pragma once
+// The simulation as the diagnosis sees it: the seeds' pad traces and the cells they give, as
+// simulated or with a mechanism of some size applied to every seed.
+
+#include "analysis/phase_average.h"
+#include "diagnosis/cell_estimate.h"
+#include "diagnosis/mechanism.h"
+
+#include <vector>
+
+namespace beltsim::diagnosis {
+
+class SimulationModel
+{
+public:
+  SimulationModel(std::vector<PadTraces> seeds, analysis::CycleClock clock, int bins);
+
+  // The cells of the seeds with `mechanism` at u applied (nullptr: as simulated).
+  CellEstimate cells(const Mechanism* mechanism, double u) const;
+  const CellEstimate& base() const { return base_; }
+  const std::vector<PadTraces>& seeds() const { return seeds_; }
+  const analysis::CycleClock& clock() const { return clock_; }
+
+private:
+  std::vector<PadTraces> seeds_;
+  analysis::CycleClock clock_;
+  int bins_;
+  CellEstimate base_;
+};
+
+} // namespace beltsim::diagnosis

@@ -1,0 +1,255 @@
+#include "diagnosis/trace_mechanisms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace beltsim::diagnosis {
+namespace {
+
+// Phase bins of the phase-averaged traces the operators refer to.
+constexpr int operator_bins = 50;
+
+std::vector<double> phase_mean(const analysis::Series& s, const analysis::CycleClock& clock)
+{
+  return analysis::phase_average(s.time, s.value, clock, operator_bins).mean;
+}
+
+// Linear interpolation between bin centres, circularly.
+double at_phase(const std::vector<double>& trace, double phase)
+{
+  const int n = static_cast<int>(trace.size());
+  const double x = phase * n - 0.5;
+  const double i0 = std::floor(x);
+  const double w = x - i0;
+  const int a = ((static_cast<int>(i0) % n) + n) % n;
+  return (1.0 - w) * trace[a] + w * trace[(a + 1) % n];
+}
+
+// The common frame of the operators: each sample of each pad mapped by `map(pad, i)`.
+template <class Map>
+PadTraces map_samples(const PadTraces& pads, Map map)
+{
+  PadTraces out = pads;
+  for (std::size_t p = 0; p < out.size(); ++p)
+    for (std::size_t i = 0; i < out[p].value.size(); ++i)
+      out[p].value[i] = map(p, i);
+  return out;
+}
+
+class TraceMechanism : public Mechanism
+{
+public:
+  TraceMechanism(MechanismKind kind, const TraceContext& context) : kind_(kind), c_(context) {}
+
+  MechanismKind kind() const override { return kind_; }
+
+  std::string parameter() const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_gain:
+      return "sensor/gain";
+    case MechanismKind::sensor_nonlinearity:
+      return "sensor/exponent";
+    case MechanismKind::sensor_hysteresis:
+      return "sensor/hysteresis";
+    case MechanismKind::sensor_creep:
+      return "sensor/creep";
+    case MechanismKind::sensor_saturation:
+      return "sensor/saturation pressure";
+    case MechanismKind::sensor_noise:
+      return "sensor/noise floor";
+    case MechanismKind::rig_compliance:
+      return "rig/stroke";
+    default:
+      throw std::invalid_argument("not a trace mechanism");
+    }
+  }
+
+  std::string unit() const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_saturation:
+    case MechanismKind::sensor_noise:
+      return "Pa";
+    case MechanismKind::rig_compliance:
+      return "m";
+    case MechanismKind::sensor_creep:
+      return "1/decade";
+    default:
+      return "-";
+    }
+  }
+
+  double reported(double u) const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_gain:
+    case MechanismKind::sensor_nonlinearity:
+      return 1.0 + u;
+    case MechanismKind::sensor_saturation:
+      return c_.peak_pressure * (1.0 - u);
+    case MechanismKind::rig_compliance:
+      return c_.stroke * (1.0 - u);
+    default:
+      return u;
+    }
+  }
+
+  double step() const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_saturation:
+      return 0.1;
+    case MechanismKind::sensor_noise:
+      return 0.1 * c_.reference_pressure;
+    case MechanismKind::rig_compliance:
+      return 0.05;
+    default:
+      return 0.02;
+    }
+  }
+
+  double lower() const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_gain:
+    case MechanismKind::sensor_nonlinearity:
+    case MechanismKind::rig_compliance:
+      return -0.5;
+    default:
+      return 0.0;
+    }
+  }
+
+  double upper() const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_noise:
+      return c_.reference_pressure;
+    case MechanismKind::sensor_saturation:
+    case MechanismKind::rig_compliance:
+      return 0.9;
+    default:
+      return 0.5;
+    }
+  }
+
+  PadTraces apply(const PadTraces& pads, std::size_t, double u) const override
+  {
+    switch (kind_) {
+    case MechanismKind::sensor_gain: // p' = (1 + u) p
+      return map_samples(pads, [&](auto p, auto i) { return (1.0 + u) * pads[p].value[i]; });
+    case MechanismKind::sensor_nonlinearity: {
+      // p' = p_ref (p / p_ref)^(1 + u): calibrated at p_ref, a power law about it.
+      const double ref = c_.reference_pressure;
+      return map_samples(pads, [&](auto p, auto i) {
+        const double v = pads[p].value[i];
+        return v > 0.0 ? ref * std::pow(v / ref, 1.0 + u) : v;
+      });
+    }
+    case MechanismKind::sensor_hysteresis:
+      return hysteresis(pads, u);
+    case MechanismKind::sensor_creep:
+      // p' = p (1 + u log10(1 + (t - t0) / 1 s)): a fractional rise u per decade of time under
+      // load, the load applied at the first sample.
+      return map_samples(pads, [&](auto p, auto i) {
+        const double age = pads[p].time[i] - pads[p].time.front();
+        return pads[p].value[i] * (1.0 + u * std::log10(1.0 + age / 1.0));
+      });
+    case MechanismKind::sensor_saturation: {
+      if (u <= 0.0)
+        return pads;
+      const double cap = reported(u);
+      return map_samples(pads, [&](auto p, auto i) { return std::min(pads[p].value[i], cap); });
+    }
+    case MechanismKind::sensor_noise:
+      // Sensels below the floor t read zero.  With the sensel pressures of a pad exponentially
+      // distributed about its mean p (the contact-force distribution of granular packings, Liu
+      // et al. 1995, Science 269), the pad reads int_t^inf x e^(-x/p)/p dx = (p + t) e^(-t/p).
+      return map_samples(pads, [&](auto p, auto i) {
+        const double v = pads[p].value[i];
+        return v > 0.0 ? (v + u) * std::exp(-u / v) : 0.0;
+      });
+    case MechanismKind::rig_compliance:
+      return under_travel(pads, u);
+    default:
+      throw std::invalid_argument("not a trace mechanism");
+    }
+  }
+
+private:
+  // p' = p (1 + u) while the pad unloads (its phase-averaged trace falls), p while it loads.
+  PadTraces hysteresis(const PadTraces& pads, double u) const
+  {
+    std::vector<std::vector<double>> falling;
+    for (const analysis::Series& s : pads) {
+      const std::vector<double> m = phase_mean(s, c_.clock);
+      std::vector<double> f(m.size());
+      for (std::size_t b = 0; b < m.size(); ++b)
+        f[b] = m[(b + 1) % m.size()] < m[(b + m.size() - 1) % m.size()] ? 1.0 : 0.0;
+      falling.push_back(std::move(f));
+    }
+    return map_samples(pads, [&](auto p, auto i) {
+      const double phase = c_.clock.phase(pads[p].time[i]);
+      const int b = std::min(operator_bins - 1, static_cast<int>(phase * operator_bins));
+      return pads[p].value[i] * (1.0 + u * falling[p][b]);
+    });
+  }
+
+  // The sides travel (1 - u) of the stroke.  To first order in the side angle the pad pressure's
+  // swing about its cycle mean scales with the travel: p' = p - u (p_phase(phase) - p_mean).
+  PadTraces under_travel(const PadTraces& pads, double u) const
+  {
+    std::vector<std::vector<double>> swing;
+    for (const analysis::Series& s : pads) {
+      std::vector<double> m = phase_mean(s, c_.clock);
+      double mean = 0.0;
+      for (double v : m)
+        mean += v / m.size();
+      for (double& v : m)
+        v -= mean;
+      swing.push_back(std::move(m));
+    }
+    return map_samples(pads, [&](auto p, auto i) {
+      return pads[p].value[i] - u * at_phase(swing[p], c_.clock.phase(pads[p].time[i]));
+    });
+  }
+
+  MechanismKind kind_;
+  TraceContext c_;
+};
+
+} // namespace
+
+TraceContext trace_context(const std::vector<PadTraces>& seeds, const analysis::CycleClock& clock,
+                           double stroke)
+{
+  TraceContext c{clock, 0.0, 0.0, stroke};
+  double n = 0.0;
+  for (const PadTraces& pads : seeds)
+    for (const analysis::Series& s : pads) {
+      for (double v : phase_mean(s, clock)) {
+        if (std::isnan(v))
+          continue;
+        c.reference_pressure += v;
+        n += 1.0;
+        c.peak_pressure = std::max(c.peak_pressure, v);
+      }
+    }
+  if (n == 0.0 || !(c.reference_pressure > 0.0))
+    throw std::invalid_argument("trace_context: the simulated pads carry no load");
+  c.reference_pressure /= n;
+  return c;
+}
+
+std::unique_ptr<Mechanism> make_trace_mechanism(MechanismKind kind, const TraceContext& context)
+{
+  if (needs_simulation(kind))
+    throw std::invalid_argument(std::string(mechanism_name(kind)) +
+                                " needs perturbed simulations, not a trace operator");
+  return std::make_unique<TraceMechanism>(kind, context);
+}
+
+} // namespace beltsim::diagnosis

@@ -1,0 +1,198 @@
+// The statistical core on synthetic traces whose truth is known (issue 14, "Proof on concealed
+// effects"): every operator mechanism concealed at a 12.5 % rise of the global RMSE is named
+// top-1 with a CI covering the truth; a null control reports `none` in at least 19 of 20 noise
+// draws; an effect at half its detection limit is `none`; an effect outside the library is
+// `unexplained`; two confounded mechanisms are `not_separable`.
+
+#include "diagnosis/dem_mechanism.h"
+#include "diagnosis/diagnosis.h"
+#include "diagnosis/trace_mechanisms.h"
+#include "tests/diagnosis/synthetic_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+namespace beltsim::diagnosis {
+namespace {
+
+using testing::SyntheticRig;
+
+constexpr int seeds = 3;
+constexpr double concealed_rise = 0.125; // of the global RMSE, the middle of issue 14's 10-15 %
+
+const std::vector<MechanismKind> trace_kinds = {
+    MechanismKind::rig_compliance,      MechanismKind::sensor_gain,
+    MechanismKind::sensor_nonlinearity, MechanismKind::sensor_hysteresis,
+    MechanismKind::sensor_creep,        MechanismKind::sensor_saturation,
+    MechanismKind::sensor_noise};
+
+struct Case
+{
+  SyntheticRig rig;
+  std::vector<PadTraces> sim;
+  std::vector<std::unique_ptr<Mechanism>> library;
+
+  explicit Case(std::uint64_t seed)
+  {
+    std::mt19937_64 rng(seed);
+    sim = rig.simulation(rng, seeds);
+    const TraceContext context = trace_context(sim, rig.simulation_clock(), rig.stroke);
+    for (MechanismKind k : trace_kinds)
+      library.push_back(make_trace_mechanism(k, context));
+  }
+
+  Diagnosis run(const PadTraces& recording, const std::vector<const Mechanism*>& extra = {}) const
+  {
+    DiagnosisInput in{rig.pads, recording, sim, rig.simulation_clock(), {}};
+    for (const auto& m : library)
+      in.mechanisms.push_back(m.get());
+    in.mechanisms.insert(in.mechanisms.end(), extra.begin(), extra.end());
+    return diagnose(in, DiagnosisSettings{});
+  }
+};
+
+// The generating operator, set up on the noiseless recording, as `beltsim synth` does.
+std::unique_ptr<Mechanism> generator(const SyntheticRig& rig, MechanismKind kind)
+{
+  const PadTraces clean = rig.clean_recording();
+  return make_trace_mechanism(kind, trace_context({clean}, rig.recording_clock(), rig.stroke));
+}
+
+// The size u > 0 at which the mechanism raises the recording's RMSE against the truth by
+// `rise`, for the noise of `noise_seed`.
+double concealed_size(const SyntheticRig& rig, const Mechanism& m, std::uint64_t noise_seed,
+                      double rise)
+{
+  const auto rmse = [&](double u) {
+    std::mt19937_64 rng(noise_seed);
+    return rig.rmse(rig.recording(rng, [&](PadTraces p) { return m.apply(p, 0, u); }));
+  };
+  const double r0 = rmse(0.0);
+  double lo = 0.0, hi = m.upper();
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (rmse(mid) / r0 - 1.0 < rise ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+PadTraces recording_with(const SyntheticRig& rig, const Mechanism* m, double u,
+                         std::uint64_t noise_seed)
+{
+  std::mt19937_64 rng(noise_seed);
+  if (!m)
+    return rig.recording(rng, {});
+  return rig.recording(rng, [&](PadTraces p) { return m->apply(p, 0, u); });
+}
+
+class Concealed : public ::testing::TestWithParam<MechanismKind>
+{
+};
+
+TEST_P(Concealed, IsNamedTopOneWithACiCoveringTheTruth)
+{
+  const Case c(101);
+  const std::unique_ptr<Mechanism> gen = generator(c.rig, GetParam());
+  const std::uint64_t noise = 202;
+  const double u = concealed_size(c.rig, *gen, noise, concealed_rise);
+  const PadTraces rec = recording_with(c.rig, gen.get(), u, noise);
+  // The concealment: the RMSE rises by 12.5 %, no more.
+  const double rise = c.rig.rmse(rec) / c.rig.rmse(recording_with(c.rig, nullptr, 0, noise)) - 1;
+  EXPECT_NEAR(rise, concealed_rise, 1e-3);
+
+  const Diagnosis d = c.run(rec);
+  const double truth = gen->reported(u);
+  SCOPED_TRACE(d.sentence);
+  EXPECT_TRUE(d.mismatch);
+  ASSERT_FALSE(d.ranking.empty());
+  EXPECT_EQ(d.ranking.front().mechanism, gen->name());
+  EXPECT_EQ(d.mechanism, gen->name());
+  EXPECT_LE(d.ci_low, truth);
+  EXPECT_GE(d.ci_high, truth);
+  // The fit is validated on data it did not see.
+  EXPECT_LT(d.heldout_rmse_after, d.heldout_rmse_before);
+}
+
+INSTANTIATE_TEST_SUITE_P(TraceMechanisms, Concealed, ::testing::ValuesIn(trace_kinds),
+                         [](const auto& info) { return std::string(mechanism_name(info.param)); });
+
+TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
+{
+  int none = 0;
+  for (std::uint64_t draw = 0; draw < 20; ++draw) {
+    const Case c(1000 + draw);
+    const Diagnosis d = c.run(recording_with(c.rig, nullptr, 0.0, 2000 + draw));
+    none += d.mechanism == "none";
+  }
+  EXPECT_GE(none, 19);
+}
+
+TEST(BelowDetectionLimit, IsReportedNoneNeverMisattributed)
+{
+  for (std::uint64_t draw = 0; draw < 3; ++draw) {
+    const Case c(300 + draw);
+    const Diagnosis null = c.run(recording_with(c.rig, nullptr, 0.0, 400 + draw));
+    const auto limit = std::find_if(null.detection_limits.begin(), null.detection_limits.end(),
+                                    [](const auto& l) { return l.first == "sensor_hysteresis"; });
+    ASSERT_NE(limit, null.detection_limits.end());
+    ASSERT_TRUE(std::isfinite(limit->second));
+    const std::unique_ptr<Mechanism> gen = generator(c.rig, MechanismKind::sensor_hysteresis);
+    const Diagnosis d = c.run(recording_with(c.rig, gen.get(), 0.5 * limit->second, 400 + draw));
+    EXPECT_EQ(d.mechanism, "none") << d.sentence;
+  }
+}
+
+TEST(OutOfLibrary, IsReportedUnexplained)
+{
+  // A stick-slip bump on one pad at one phase: no library mechanism makes it.
+  const Case c(505);
+  const analysis::CycleClock clock = c.rig.recording_clock();
+  std::mt19937_64 rng(606);
+  const PadTraces rec = c.rig.recording(rng, [&](PadTraces p) {
+    for (std::size_t i = 0; i < p[1].time.size(); ++i) {
+      const double x = (clock.phase(p[1].time[i]) - 0.6) / 0.04;
+      p[1].value[i] += 150.0 * std::exp(-x * x);
+    }
+    return p;
+  });
+  const Diagnosis d = c.run(rec);
+  EXPECT_TRUE(d.mismatch) << d.sentence;
+  EXPECT_EQ(d.mechanism, "unexplained") << d.sentence;
+  // The strongest window is the bump's: left top, over phase 0.6.
+  ASSERT_FALSE(d.located.empty());
+  const auto strongest = std::max_element(d.located.begin(), d.located.end(), [](auto& a, auto& b) {
+    return std::abs(a.max_z) < std::abs(b.max_z);
+  });
+  EXPECT_EQ(strongest->pad, "left top");
+  EXPECT_LE(strongest->phase_start, 0.6);
+  EXPECT_GE(strongest->phase_end, 0.6);
+}
+
+TEST(Confounded, MechanismsAreReportedNotSeparable)
+{
+  // End-wall friction that carries a share of the weight off every pad alike has the signature
+  // of a gain error: its perturbed runs read 5 % less everywhere.
+  const Case c(707);
+  std::vector<PadTraces> perturbed = c.sim;
+  for (PadTraces& seed : perturbed)
+    for (analysis::Series& s : seed)
+      for (double& v : s.value)
+        v *= 0.95;
+  const DemMechanism end_wall(dem_perturbation(MechanismKind::end_wall_friction), 0.3, c.sim,
+                              perturbed);
+  const std::unique_ptr<Mechanism> gen = generator(c.rig, MechanismKind::sensor_gain);
+  const double u = concealed_size(c.rig, *gen, 808, concealed_rise);
+  const Diagnosis d = c.run(recording_with(c.rig, gen.get(), -u, 808), {&end_wall});
+  EXPECT_EQ(d.mechanism, "not_separable") << d.sentence;
+  const bool pair = std::any_of(d.inseparable.begin(), d.inseparable.end(), [](const auto& p) {
+    return (p.a == "sensor_gain" && p.b == "end_wall_friction") ||
+           (p.a == "end_wall_friction" && p.b == "sensor_gain");
+  });
+  EXPECT_TRUE(pair);
+  EXPECT_TRUE(std::isnan(d.estimate));
+}
+
+} // namespace
+} // namespace beltsim::diagnosis
