@@ -6,7 +6,9 @@ add_library(beltsim_app STATIC
   case_parameters.cc
   cli.cc
   command_registry.cc
+  diagnose_command.cc
   parameters/dem_parameters.cc
+  parameters/diagnosis_parameters.cc
   parameters/belt_parameters.cc
   parameters/belt_pressure_field.cc
   parameters/calibration_parameters.cc
@@ -15,11 +17,14 @@ add_library(beltsim_app STATIC
   parameters/rig_parameters.cc
   parameters/shear_parameters.cc
   parameters/snapshot_parameters.cc
+  parameters/synth_parameters.cc
   parameters/trough_parameters.cc
+  rig_case.cc
   rig_command.cc
   shear_command.cc
+  synth_command.cc
   theory_command.cc)
-target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_output nlohmann_json::nlohmann_json)
+target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_diagnosis beltsim_recordings beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 
 add_executable(beltsim main.cc)

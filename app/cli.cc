@@ -27,6 +27,7 @@ struct Arguments
   std::string command;
   std::optional<std::filesystem::path> case_file;
   std::vector<std::string> overrides;
+  std::vector<std::string> recordings; // --recording "PAD=FILE" (beltsim diagnose)
   std::optional<std::filesystem::path> output_dir;
   bool json = false;
   bool help = false;
@@ -58,6 +59,10 @@ Arguments parse_arguments(const std::vector<std::string>& args)
       parsed.overrides.push_back(value(arg));
     else if (arg.rfind("--set=", 0) == 0)
       parsed.overrides.push_back(arg.substr(6));
+    else if (arg == "--recording")
+      parsed.recordings.push_back(value(arg));
+    else if (arg.rfind("--recording=", 0) == 0)
+      parsed.recordings.push_back(arg.substr(12));
     else if (arg == "--output")
       parsed.output_dir = value(arg);
     else if (arg.rfind("--output=", 0) == 0)
@@ -152,6 +157,14 @@ int run(const std::vector<std::string>& argv)
     parameters.read_file(*args.case_file);
   for (const auto& assignment : args.overrides)
     parameters.apply_override(assignment);
+  if (!args.recordings.empty()) {
+    if (!parameters.declares("diagnosis/recordings"))
+      throw InputError("--recording is an option of beltsim diagnose");
+    std::string list;
+    for (const auto& r : args.recordings)
+      list += (list.empty() ? "" : "; ") + r;
+    parameters.apply_override("diagnosis/recordings=" + list);
+  }
   command->parse_parameters(parameters.handler());
   if (args.check) {
     std::cout << "beltsim " << command->name() << ": "

@@ -3,8 +3,10 @@
 #include "app/bench_command.h"
 #include "app/belt_command.h"
 #include "app/calibrate_command.h"
+#include "app/diagnose_command.h"
 #include "app/rig_command.h"
 #include "app/shear_command.h"
+#include "app/synth_command.h"
 #include "app/theory_command.h"
 
 namespace beltsim::app {
@@ -19,6 +21,8 @@ std::vector<std::unique_ptr<Command>> make_commands()
   commands.push_back(std::make_unique<RigCommand>());
   commands.push_back(std::make_unique<CalibrateCommand>());
   commands.push_back(std::make_unique<ShearCommand>());
+  commands.push_back(std::make_unique<SynthCommand>());
+  commands.push_back(std::make_unique<DiagnoseCommand>());
   return commands;
 }
 

@@ -5,6 +5,7 @@ beltsim_plain_library(beltsim_recordings SOURCES
   recording_error.cc
   rig_h5_recording.cc
   tekscan_reader.cc
+  tekscan_writer.cc
   text.cc
   units.cc
 )

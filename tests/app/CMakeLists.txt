@@ -12,3 +12,5 @@ beltsim_test(rig_outputs_test SOURCES rig_outputs_test.cc LIBS beltsim_run_proce
 add_dependencies(rig_outputs_test beltsim)
 beltsim_test(shear_cli_test SOURCES shear_cli_test.cc LIBS beltsim_run_process)
 add_dependencies(shear_cli_test beltsim)
+beltsim_test(diagnose_cli_test SOURCES diagnose_cli_test.cc LIBS beltsim_run_process)
+add_dependencies(diagnose_cli_test beltsim)

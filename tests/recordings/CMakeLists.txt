@@ -2,6 +2,7 @@
 beltsim_test(recordings_units_test SOURCES units_test.cc LIBS beltsim_recordings)
 beltsim_test(recordings_pad_names_test SOURCES pad_names_test.cc LIBS beltsim_recordings)
 beltsim_test(recordings_tekscan_reader_test SOURCES tekscan_reader_test.cc LIBS beltsim_recordings)
+beltsim_test(recordings_tekscan_writer_test SOURCES tekscan_writer_test.cc LIBS beltsim_recordings)
 beltsim_test(recordings_csv_recording_reader_test SOURCES csv_recording_reader_test.cc
   LIBS beltsim_recordings)
 beltsim_test(recordings_rig_h5_recording_test SOURCES rig_h5_recording_test.cc

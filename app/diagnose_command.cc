@@ -1,0 +1,268 @@
+#include "app/diagnose_command.h"
+
+#include "app/input_error.h"
+#include "dem/system/interrupt.h"
+#include "diagnosis/dem_mechanism.h"
+#include "diagnosis/trace_mechanisms.h"
+#include "output/atomic_file.h"
+#include "output/plot_script.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace beltsim::app {
+namespace {
+
+double now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Packing seeds of the simulations: the case's seed and the ones after it.
+std::uint64_t seed_of(const RigCase& c, int k)
+{
+  return c.dem.seed + static_cast<std::uint64_t>(k);
+}
+
+nlohmann::json finite_or_null(double v)
+{
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// The pad x phase map of z as Markdown, |z| > 3 in bold.
+std::string markdown_map(const diagnosis::Diagnosis& d, int bins)
+{
+  std::ostringstream md;
+  md << "| pad |";
+  for (int b = 0; b < bins; ++b)
+    md << " " << static_cast<double>(b) / bins << " |";
+  md << " drift |\n|---|";
+  for (int b = 0; b <= bins; ++b)
+    md << "---|";
+  md << "\n";
+  const std::size_t n_pads = d.traces.size();
+  char cell[32];
+  for (std::size_t p = 0; p < n_pads; ++p) {
+    md << "| " << d.traces[p].pad << " |";
+    for (int b = 0; b <= bins; ++b) {
+      const double z = b < bins ? d.z[p * bins + b] : d.z[n_pads * bins + p];
+      std::snprintf(cell, sizeof cell, std::abs(z) > 3.0 ? " **%.1f** |" : " %.1f |", z);
+      md << cell;
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+} // namespace
+
+void DiagnoseCommand::declare_parameters(dealii::ParameterHandler& prm) const
+{
+  RigCase::declare(prm);
+  DiagnosisParameters::declare(prm);
+}
+
+void DiagnoseCommand::parse_parameters(dealii::ParameterHandler& prm)
+{
+  case_.parse(prm);
+  frequency_ = case_.rig.make_motion()->frequency();
+  diagnosis_.parse(prm, frequency_);
+  for (diagnosis::MechanismKind k : diagnosis_.mechanisms)
+    if (diagnosis::needs_simulation(k))
+      with_mechanism(case_.material, k, diagnosis::dem_perturbation(k).step); // checks it
+}
+
+nlohmann::json DiagnoseCommand::run(const RunContext& context)
+{
+  dem::InterruptGuard interrupt;
+  start_ = now();
+  simulate();
+  const diagnosis::Diagnosis d = analyse();
+  const nlohmann::json summary = summarise(d);
+  report(d);
+  write(context, summary, d);
+  return summary;
+}
+
+void DiagnoseCommand::simulate()
+{
+  std::vector<std::string> pads;
+  for (const recordings::PadRecording& r : diagnosis_.recordings)
+    pads.push_back(r.pad);
+  const int cycles = diagnosis_.cycles_to_simulate(frequency_);
+  case_.dem.apply_threads();
+  for (int k = 0; k < diagnosis_.seeds; ++k) {
+    RigRun run = case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles,
+                           pads, "diagnose: base run " + std::to_string(k + 1));
+    clock_ = run.clock;
+    base_.push_back(std::move(run.pads));
+    ++simulations_;
+  }
+  // The same seeds with one DEM parameter changed: common random numbers.
+  for (diagnosis::MechanismKind kind : diagnosis_.mechanisms) {
+    if (!diagnosis::needs_simulation(kind))
+      continue;
+    const diagnosis::DemPerturbation p = diagnosis::dem_perturbation(kind);
+    for (int k = 0; k < diagnosis_.seeds; ++k) {
+      RigRun run = case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
+                             case_.dem.settings.time_step, cycles, pads,
+                             "diagnose: " + p.parameter + " + " + std::to_string(p.step) +
+                                 ", run " + std::to_string(k + 1));
+      perturbed_[kind].push_back(std::move(run.pads));
+      ++simulations_;
+    }
+  }
+}
+
+diagnosis::Diagnosis DiagnoseCommand::analyse() const
+{
+  const diagnosis::TraceContext context =
+      diagnosis::trace_context(base_, clock_, case_.rig.drive.stroke);
+  std::vector<std::unique_ptr<diagnosis::Mechanism>> library;
+  for (diagnosis::MechanismKind kind : diagnosis_.mechanisms) {
+    if (diagnosis::needs_simulation(kind))
+      library.push_back(std::make_unique<diagnosis::DemMechanism>(
+          diagnosis::dem_perturbation(kind), mechanism_reference(case_.material, kind), base_,
+          perturbed_.at(kind)));
+    else
+      library.push_back(diagnosis::make_trace_mechanism(kind, context));
+  }
+  diagnosis::DiagnosisInput input;
+  for (const recordings::PadRecording& r : diagnosis_.recordings) {
+    input.pads.push_back(r.pad);
+    input.recording.push_back({r.pad, r.time, r.pressure});
+  }
+  input.simulation = base_;
+  input.simulation_clock = clock_;
+  for (const auto& m : library)
+    input.mechanisms.push_back(m.get());
+  try {
+    return diagnosis::diagnose(input, diagnosis_.settings);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("diagnosis: ") + e.what());
+  }
+}
+
+nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
+{
+  nlohmann::json located = nlohmann::json::array();
+  for (const diagnosis::LocatedWindow& w : d.located)
+    located.push_back({{"pad", w.pad},
+                       {"phase_start", w.phase_start},
+                       {"phase_end", w.phase_end},
+                       {"max_z", w.max_z},
+                       {"kind", w.kind}});
+  nlohmann::json ranking = nlohmann::json::array();
+  for (const diagnosis::RankedMechanism& r : d.ranking)
+    ranking.push_back({{"mechanism", r.mechanism}, {"lm", r.lm}, {"step_estimate", r.estimate}});
+  nlohmann::json limits = nlohmann::json::object();
+  for (const auto& [name, limit] : d.detection_limits)
+    limits[name] = finite_or_null(limit);
+  nlohmann::json inseparable = nlohmann::json::array();
+  for (const diagnosis::Inseparable& p : d.inseparable)
+    inseparable.push_back(
+        {{"a", p.a}, {"b", p.b}, {"cosine", p.cosine}, {"separating", p.separating}});
+  nlohmann::json traces = nlohmann::json::array();
+  for (const diagnosis::PadComparison& t : d.traces)
+    traces.push_back({{"pad", t.pad},
+                      {"phase", t.phase},
+                      {"recording_Pa", t.recording},
+                      {"before_Pa", t.before},
+                      {"after_Pa", t.after}});
+  const bool named = std::isfinite(d.estimate);
+  return {
+      {"mismatch", d.mismatch},
+      {"located", located},
+      {"mechanism", d.mechanism},
+      {"parameter", named ? nlohmann::json(d.parameter) : nlohmann::json(nullptr)},
+      {"estimate", finite_or_null(d.estimate)},
+      {"ci_low", finite_or_null(d.ci_low)},
+      {"ci_high", finite_or_null(d.ci_high)},
+      {"ranking", ranking},
+      {"detection_limits", limits},
+      {"heldout_rmse_before_Pa", d.heldout_rmse_before},
+      {"heldout_rmse_after_Pa", d.heldout_rmse_after},
+      {"simulations", simulations_},
+      {"wall_s", now() - start_},
+      // Beyond the keys of issue 14:
+      {"unit", named ? nlohmann::json(d.unit) : nlohmann::json(nullptr)},
+      {"p_value", d.p_value},
+      {"chi2", d.global.chi2},
+      {"chi2_null_mean", d.global.null_mean},
+      {"not_separable", inseparable},
+      {"heldout_pad", d.heldout_pad},
+      {"heldout_cycles_rmse_before_Pa", d.heldout_cycles_rmse_before},
+      {"heldout_cycles_rmse_after_Pa", d.heldout_cycles_rmse_after},
+      {"heldout_pad_rmse_before_Pa", d.heldout_pad_rmse_before},
+      {"heldout_pad_rmse_after_Pa", d.heldout_pad_rmse_after},
+      {"recording_frequency_Hz", d.recording_clock.frequency},
+      {"cycles_used", d.cycles},
+      {"seeds", diagnosis_.seeds},
+      {"z", d.z},
+      {"phase_bins", diagnosis_.settings.phase_bins},
+      {"traces", traces},
+      {"sentence", d.sentence},
+  };
+}
+
+void DiagnoseCommand::report(const diagnosis::Diagnosis& d) const
+{
+  std::printf("Diagnosis: %d recorded cycles at %.4f Hz, %d simulations\n", d.cycles,
+              d.recording_clock.frequency, simulations_);
+  std::printf("  global test: chi^2 %.1f (%.1f expected), p = %.3g -> %s\n", d.global.chi2,
+              d.global.null_mean, d.p_value, d.mismatch ? "mismatch" : "no mismatch");
+  for (const diagnosis::LocatedWindow& w : d.located)
+    std::printf("  %-13s phase %.2f-%.2f  z %6.1f  %s\n", w.pad.c_str(), w.phase_start, w.phase_end,
+                w.max_z, w.kind.c_str());
+  std::printf("  %-20s %10s %14s\n", "mechanism", "LM", "limit");
+  for (const diagnosis::RankedMechanism& r : d.ranking) {
+    double limit = 0.0;
+    for (const auto& [name, l] : d.detection_limits)
+      if (name == r.mechanism)
+        limit = l;
+    std::printf("  %-20s %10.1f %14.4g\n", r.mechanism.c_str(), r.lm, limit);
+  }
+  std::printf("  %s\n", d.sentence.c_str());
+  std::fflush(stdout);
+}
+
+void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& summary,
+                            const diagnosis::Diagnosis& d) const
+{
+  const auto& dir = context.output_dir;
+  output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  std::ostringstream md;
+  md << "# Diagnosis\n\n"
+     << d.sentence << "\n\n## Where (z by pad and phase bin)\n\n"
+     << markdown_map(d, diagnosis_.settings.phase_bins)
+     << "\nGlobal test: chi^2 = " << d.global.chi2 << " (" << d.global.null_mean
+     << " expected), p = " << d.p_value
+     << ".\n\n## Ranking (score test)\n\n| mechanism | LM | detection limit |\n|---|---|---|\n";
+  for (const diagnosis::RankedMechanism& r : d.ranking) {
+    md << "| " << r.mechanism << " | " << r.lm << " | ";
+    for (const auto& [name, l] : d.detection_limits)
+      if (name == r.mechanism)
+        md << l;
+    md << " |\n";
+  }
+  for (const diagnosis::Inseparable& p : d.inseparable)
+    md << "\nNot separable: " << p.a << " and " << p.b << " (cosine " << p.cosine
+       << "): " << p.separating << ".\n";
+  md << "\n## Fit and validation\n\n";
+  if (std::isfinite(d.estimate))
+    md << d.mechanism << ": " << d.parameter << " = " << d.estimate << " " << d.unit << " (95 % CI "
+       << d.ci_low << " to " << d.ci_high << ")\n\n";
+  md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
+     << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "
+     << d.heldout_cycles_rmse_after << " Pa; held-out pad " << d.heldout_pad << " "
+     << d.heldout_pad_rmse_before << " -> " << d.heldout_pad_rmse_after
+     << " Pa).\n\n![traces](diagnosis.png)\n";
+  output::write_file_atomically(dir / "diagnosis.md", md.str());
+  output::run_plot_script("plot_diagnosis.py",
+                          {(dir / "summary.json").string(), (dir / "diagnosis.png").string()});
+}
+
+} // namespace beltsim::app

@@ -1,0 +1,50 @@
+#pragma once
+// `beltsim diagnose CASE.prm --recording "PAD=FILE"...`: where the rig simulation of CASE and
+// the pad recordings differ, which physics the simulation leaves out, its fitted size with a
+// confidence interval, and how much the fit improves on held-out data (docs/diagnosis.md).
+
+#include "app/command.h"
+#include "app/parameters/diagnosis_parameters.h"
+#include "app/rig_case.h"
+#include "diagnosis/diagnosis.h"
+
+#include <map>
+#include <memory>
+
+namespace beltsim::app {
+
+class DiagnoseCommand : public Command
+{
+public:
+  std::string name() const override { return "diagnose"; }
+  std::string summary() const override
+  {
+    return "compare the rig simulation with pad recordings: locate, name, fit and validate the "
+           "physics left out";
+  }
+  void declare_parameters(dealii::ParameterHandler& prm) const override;
+  void parse_parameters(dealii::ParameterHandler& prm) override;
+  nlohmann::json run(const RunContext& context) override;
+
+private:
+  // The steps of run(), in order.
+  void simulate();                      // seeds, and perturbed runs per DEM mechanism
+  diagnosis::Diagnosis analyse() const; // the method on the traces
+  nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
+  void report(const diagnosis::Diagnosis& d) const; // stdout
+  void write(const RunContext& context, const nlohmann::json& summary,
+             const diagnosis::Diagnosis& d) const; // JSON, Markdown, PNG
+
+  RigCase case_;
+  DiagnosisParameters diagnosis_;
+  double frequency_ = 0.0;
+
+  // Set by simulate().
+  std::vector<diagnosis::PadTraces> base_;
+  std::map<diagnosis::MechanismKind, std::vector<diagnosis::PadTraces>> perturbed_;
+  analysis::CycleClock clock_;
+  int simulations_ = 0;
+  double start_ = 0.0; // steady-clock seconds at the start of run()
+};
+
+} // namespace beltsim::app

@@ -1,0 +1,149 @@
+#include "app/rig_case.h"
+
+#include "analysis/series.h"
+#include "app/input_error.h"
+#include "dem/system/interrupt.h"
+#include "recordings/pad_names.h"
+#include "rig/rig_simulation.h"
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <numbers>
+
+namespace beltsim::app {
+namespace {
+
+dem::MaterialTable material_table(const MaterialParameters& m)
+{
+  return rig::rig_material_table(m.particle_material(), m.particle_pair(), m.belt_pair(),
+                                 m.end_wall_pair());
+}
+
+} // namespace
+
+void RigCase::declare(dealii::ParameterHandler& prm)
+{
+  TroughParameters::declare(prm);
+  MaterialParameters::declare(prm);
+  PadParameters::declare(prm);
+  RigParameters::declare(prm);
+  DemParameters::declare(prm);
+}
+
+void RigCase::parse(dealii::ParameterHandler& prm)
+{
+  trough.parse(prm);
+  material.parse(prm);
+  pads.parse(prm);
+  dem.parse(prm);
+  rig.parse(prm, trough, pads.length);
+  if (!rig.restart_file.empty())
+    throw InputError("restart/file: the runs of this command start from a fill, not from '" +
+                     rig.restart_file + "'");
+  dem.check_time_step(material_table(material),
+                      dem::make_size_distribution(material.size_distribution)->min_diameter());
+}
+
+RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
+                    int cycles, const std::vector<std::string>& pad_names,
+                    const std::string& label) const
+{
+  const auto start = std::chrono::steady_clock::now();
+  rig::RigSettings settings = rig.settings;
+  settings.fill.seed = seed;
+  settings.measurement.cycles = cycles;
+  dem::DemSettings numerics = dem.settings;
+  numerics.time_step = time_step;
+  const auto sizes = dem::make_size_distribution(run_material.size_distribution);
+  rig::RigSimulation sim(settings, numerics, material_table(run_material), *sizes,
+                         rig.make_motion(), &std::cerr);
+  std::cerr << label << ": seed " << seed << ", " << cycles << " cycles\n";
+  if (!sim.fill() || !sim.oscillate())
+    throw dem::Interrupted();
+
+  // Pad means over their sample interval, stamped at its middle, from the oscillation start.
+  std::map<std::string, analysis::Series> single;
+  for (std::size_t k = 0; k < sim.pads().size(); ++k) {
+    const dem::TimeSeries& s = sim.pad_series(k);
+    analysis::Series series{sim.pads()[k].name, {}, {}};
+    for (std::size_t i = 0; i < s.time.size(); ++i)
+      if (s.time[i] > sim.oscillation_start()) {
+        series.time.push_back(s.time[i] - sim.oscillation_start());
+        series.value.push_back(s.value[i]);
+      }
+    const std::string name = series.name;
+    single[name] =
+        analysis::at_interval_midpoints(std::move(series), settings.pads.sample_interval);
+  }
+  RigRun out;
+  for (const std::string& pad : pad_names) {
+    const std::vector<std::string> sides = recordings::pad_sides(pad);
+    analysis::Series s = single.at(sides.front());
+    if (sides.size() == 2)
+      s = analysis::mean_of(s, single.at(sides.back()), pad);
+    s.name = pad;
+    out.pads.push_back(std::move(s));
+  }
+  analysis::CycleClock clock = sim.clock();
+  clock.t_start = 0.0;
+  out.clock = clock;
+  out.particles = sim.fill_report().particles;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+MaterialParameters with_mechanism(MaterialParameters m, diagnosis::MechanismKind kind,
+                                  double change)
+{
+  using diagnosis::MechanismKind;
+  switch (kind) {
+  case MechanismKind::rolling_resistance:
+    m.rolling_friction += change;
+    return m;
+  case MechanismKind::cohesion:
+    m.cohesion_energy_density += change;
+    return m;
+  case MechanismKind::end_wall_friction:
+    m.end_wall_friction += change;
+    return m;
+  case MechanismKind::belt_friction:
+    m.wall_friction_angle += change * std::numbers::pi / 180.0;
+    return m;
+  case MechanismKind::size_spread: {
+    if (m.size_distribution.kind != dem::SizeDistributionKind::monodisperse)
+      throw InputError("size_spread perturbs one diameter; material/size distribution is not "
+                       "monodisperse");
+    const double d = m.size_distribution.diameter;
+    m.size_distribution.kind = dem::SizeDistributionKind::uniform_diameter;
+    m.size_distribution.d_min = d * (1.0 - change);
+    m.size_distribution.d_max = d * (1.0 + change);
+    return m;
+  }
+  default:
+    throw InputError(std::string(diagnosis::mechanism_name(kind)) +
+                     " acts on the traces, not on the material");
+  }
+}
+
+double mechanism_reference(const MaterialParameters& m, diagnosis::MechanismKind kind)
+{
+  using diagnosis::MechanismKind;
+  switch (kind) {
+  case MechanismKind::rolling_resistance:
+    return m.rolling_friction;
+  case MechanismKind::cohesion:
+    return m.cohesion_energy_density;
+  case MechanismKind::end_wall_friction:
+    return m.end_wall_friction;
+  case MechanismKind::belt_friction:
+    return m.wall_friction_angle * 180.0 / std::numbers::pi;
+  case MechanismKind::size_spread:
+    return 0.0;
+  default:
+    throw InputError(std::string(diagnosis::mechanism_name(kind)) +
+                     " acts on the traces, not on the material");
+  }
+}
+
+} // namespace beltsim::app

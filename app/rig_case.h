@@ -1,0 +1,58 @@
+#pragma once
+// The rig case that `beltsim diagnose` and `beltsim synth` run several times: the parameters of
+// `beltsim rig`, and one run of it with a given seed, material and time step, reduced to the pad
+// traces the diagnosis compares.
+
+#include "analysis/phase_average.h"
+#include "app/parameters/dem_parameters.h"
+#include "app/parameters/material_parameters.h"
+#include "app/parameters/pad_parameters.h"
+#include "app/parameters/rig_parameters.h"
+#include "app/parameters/trough_parameters.h"
+#include "diagnosis/mechanism.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace beltsim::app {
+
+struct RigRun
+{
+  // One series per requested pad, from the start of the oscillation (t = 0), each sample
+  // stamped at the middle of the interval it averages [s, Pa].
+  diagnosis::PadTraces pads;
+  analysis::CycleClock clock; // of `pads`: t_start = 0, the case's discarded cycles
+  std::size_t particles = 0;
+  double seconds = 0.0; // wall time of the run
+};
+
+struct RigCase
+{
+  TroughParameters trough{};
+  MaterialParameters material{};
+  PadParameters pads{};
+  RigParameters rig{};
+  DemParameters dem{};
+
+  static void declare(dealii::ParameterHandler& prm);
+  // Throws InputError, as `beltsim rig` would for the same case.
+  void parse(dealii::ParameterHandler& prm);
+
+  // Fill and oscillate for `cycles` cycles with this packing seed, material and time step, and
+  // return the pads `pad_names` (canonical; "bottom" and "top" are both sides' means).  Throws
+  // dem::Interrupted after Ctrl-C.
+  RigRun run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
+             int cycles, const std::vector<std::string>& pad_names, const std::string& label) const;
+};
+
+// The material with DEM mechanism `kind`'s parameter changed by `change` (in its units, as
+// diagnosis::dem_perturbation names them); throws InputError for a trace mechanism or, for
+// size_spread, a material that is not monodisperse.
+MaterialParameters with_mechanism(MaterialParameters material, diagnosis::MechanismKind kind,
+                                  double change);
+
+// The value of DEM mechanism `kind`'s parameter in `material` (size_spread: 0 for one diameter).
+double mechanism_reference(const MaterialParameters& material, diagnosis::MechanismKind kind);
+
+} // namespace beltsim::app

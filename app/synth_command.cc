@@ -1,0 +1,207 @@
+#include "app/synth_command.h"
+
+#include "app/input_error.h"
+#include "dem/system/interrupt.h"
+#include "diagnosis/dem_mechanism.h"
+#include "diagnosis/trace_mechanisms.h"
+#include "output/atomic_file.h"
+#include "recordings/pad_names.h"
+#include "recordings/tekscan_writer.h"
+#include "rig/rig_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <random>
+
+namespace beltsim::app {
+namespace {
+
+// The mean of the samples within each frame interval [k dt, (k + 1) dt).
+std::vector<double> frame_means(const analysis::Series& s, double dt)
+{
+  std::vector<double> sum, count;
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    const auto k = static_cast<std::size_t>(std::floor(s.time[i] / dt));
+    if (k >= sum.size())
+      sum.resize(k + 1, 0.0), count.resize(k + 1, 0.0);
+    sum[k] += s.value[i];
+    count[k] += 1.0;
+  }
+  std::vector<double> out;
+  for (std::size_t k = 0; k + 1 < sum.size() && count[k] > 0.0; ++k) // the last may be partial
+    out.push_back(sum[k] / count[k]);
+  return out;
+}
+
+} // namespace
+
+void SynthCommand::declare_parameters(dealii::ParameterHandler& prm) const
+{
+  RigCase::declare(prm);
+  SynthParameters::declare(prm);
+}
+
+void SynthCommand::parse_parameters(dealii::ParameterHandler& prm)
+{
+  case_.parse(prm);
+  synth_.parse(prm, case_.rig.settings.pads.sample_interval);
+  if (synth_.effect && diagnosis::needs_simulation(*synth_.effect) && synth_.effect_size) {
+    const double change = *synth_.effect_size - mechanism_reference(case_.material, *synth_.effect);
+    with_mechanism(case_.material, *synth_.effect, change); // checks the material allows it
+  }
+  case_.dem.check_time_step(
+      rig::rig_material_table(case_.material.particle_material(), case_.material.particle_pair(),
+                              case_.material.belt_pair(), case_.material.end_wall_pair()),
+      dem::make_size_distribution(case_.material.size_distribution)->min_diameter());
+}
+
+SynthCommand::Recording SynthCommand::record(const RigRun& truth,
+                                             const diagnosis::Mechanism* effect, double u,
+                                             double full_scale) const
+{
+  const diagnosis::PadTraces pads = effect ? effect->apply(truth.pads, 0, u) : truth.pads;
+  recordings::TekscanMovie movie;
+  movie.saturation_pressure = full_scale;
+  movie.noise_threshold = synth_.noise_threshold;
+  const int n_sensels = synth_.rows * synth_.cols;
+  Recording out;
+  for (std::size_t p = 0; p < pads.size(); ++p) {
+    // The same noise with and without the effect: one stream per pad from the noise seed.
+    std::mt19937_64 rng(synth_.noise_seed * 1000003ULL + p);
+    std::normal_distribution<double> normal;
+    const std::vector<double> frames = frame_means(pads[p], synth_.frame_interval);
+    const long n_cycles = truth.clock.cycle(frames.size() * synth_.frame_interval) + 2;
+    std::vector<double> gain(n_cycles);
+    for (double& g : gain)
+      g = 1.0 + synth_.gain_jitter * normal(rng);
+    std::vector<double> ar(n_sensels);
+    for (double& a : ar)
+      a = synth_.ar_noise * normal(rng);
+    const double innovation = synth_.ar_noise * std::sqrt(1.0 - std::pow(synth_.ar_coefficient, 2));
+    std::vector<std::vector<double>> sensels;
+    std::vector<double> means;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const double t = (f + 0.5) * synth_.frame_interval;
+      const double g = gain[std::max(0L, truth.clock.cycle(t))];
+      std::vector<double> frame(n_sensels);
+      double counts = 0.0;
+      for (int s = 0; s < n_sensels; ++s) {
+        ar[s] = synth_.ar_coefficient * ar[s] + innovation * normal(rng);
+        frame[s] = g * frames[f] + ar[s] + synth_.white_noise * normal(rng);
+        counts += recordings::tekscan_count(frame[s], movie);
+      }
+      means.push_back(counts / n_sensels * full_scale / 255.0);
+      sensels.push_back(std::move(frame));
+    }
+    out.pad_means.push_back(std::move(means));
+    out.sensels.push_back(std::move(sensels));
+  }
+  return out;
+}
+
+double SynthCommand::rmse_rise(const RigRun& truth, const diagnosis::Mechanism& effect, double u,
+                               double full_scale) const
+{
+  // Against the truth's own frame means: what the recording adds to the simulation's error.
+  const auto rmse = [&](const Recording& r) {
+    double sum = 0.0, n = 0.0;
+    for (std::size_t p = 0; p < truth.pads.size(); ++p) {
+      const std::vector<double> ref = frame_means(truth.pads[p], synth_.frame_interval);
+      for (std::size_t f = 0; f < ref.size() && f < r.pad_means[p].size(); ++f, n += 1.0)
+        sum += std::pow(r.pad_means[p][f] - ref[f], 2);
+    }
+    return std::sqrt(sum / n);
+  };
+  return rmse(record(truth, &effect, u, full_scale)) /
+             rmse(record(truth, nullptr, 0.0, full_scale)) -
+         1.0;
+}
+
+nlohmann::json SynthCommand::run(const RunContext& context)
+{
+  dem::InterruptGuard interrupt;
+  case_.dem.apply_threads();
+  // The hidden truth: other packings, a finer step, and a DEM effect in the material itself.
+  MaterialParameters material = case_.material;
+  std::optional<diagnosis::MechanismKind> effect = synth_.effect;
+  if (effect && diagnosis::needs_simulation(*effect))
+    material = with_mechanism(material, *effect,
+                              *synth_.effect_size - mechanism_reference(material, *effect));
+  const std::uint64_t seed = case_.dem.seed + synth_.seed_offset;
+  const RigRun truth =
+      case_.run(seed, material, case_.dem.settings.time_step * synth_.time_step_factor,
+                case_.rig.settings.measurement.cycles, synth_.pads, "synth: hidden truth");
+  double full_scale = synth_.full_scale;
+  if (full_scale == 0.0)
+    for (const analysis::Series& s : truth.pads)
+      for (double v : s.value)
+        full_scale = std::max(full_scale, 2.0 * v);
+
+  // A sensor or rig-drive effect: its operator on the truth, sized to its value or concealed.
+  std::unique_ptr<diagnosis::Mechanism> op;
+  double u = 0.0, value = effect && synth_.effect_size ? *synth_.effect_size : 0.0;
+  if (effect && !diagnosis::needs_simulation(*effect)) {
+    op = diagnosis::make_trace_mechanism(
+        *effect, diagnosis::trace_context({truth.pads}, truth.clock, case_.rig.drive.stroke));
+    if (synth_.effect_size) {
+      // reported(u) is affine in u.
+      const double r0 = op->reported(0.0), r1 = op->reported(1.0);
+      u = (*synth_.effect_size - r0) / (r1 - r0);
+      if (u < op->lower() || u > op->upper())
+        throw InputError("synth/effect size: " + std::to_string(*synth_.effect_size) +
+                         " lies outside " + op->parameter() + " in [" +
+                         std::to_string(op->reported(op->lower())) + ", " +
+                         std::to_string(op->reported(op->upper())) + "]");
+    } else {
+      double lo = 0.0, hi = op->upper();
+      for (int k = 0; k < 40; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (rmse_rise(truth, *op, mid, full_scale) < synth_.concealed_rise ? lo : hi) = mid;
+      }
+      u = 0.5 * (lo + hi);
+      value = op->reported(u);
+    }
+  }
+  const Recording rec = record(truth, op.get(), u, full_scale);
+
+  recordings::TekscanMovie movie;
+  movie.rows = synth_.rows;
+  movie.cols = synth_.cols;
+  movie.row_spacing = case_.pads.length / synth_.rows;
+  movie.col_spacing = case_.pads.length / synth_.cols;
+  movie.seconds_per_frame = synth_.frame_interval;
+  movie.saturation_pressure = full_scale;
+  movie.noise_threshold = synth_.noise_threshold;
+  nlohmann::json files = nlohmann::json::object();
+  for (std::size_t p = 0; p < synth_.pads.size(); ++p) {
+    movie.frames = rec.sensels[p];
+    const std::string file = recordings::pad_file_key(synth_.pads[p]) + ".csv";
+    output::write_file_atomically(context.output_dir / file, recordings::format_tekscan(movie));
+    files[synth_.pads[p]] = (context.output_dir / file).string();
+  }
+  const double rise = op ? rmse_rise(truth, *op, u, full_scale) : 0.0;
+  std::printf("Synth: %s%s, %zu pads, %zu frames each, truth seed %llu, time step %.3g s\n",
+              effect ? std::string(diagnosis::mechanism_name(*effect)).c_str() : "no effect",
+              op ? (", " + op->parameter() + " = " + std::to_string(value)).c_str() : "",
+              synth_.pads.size(), rec.sensels.empty() ? 0 : rec.sensels[0].size(),
+              static_cast<unsigned long long>(seed),
+              case_.dem.settings.time_step * synth_.time_step_factor);
+  if (op)
+    std::printf("  global RMSE against the truth rises by %.1f %%\n", 100.0 * rise);
+  return {{"effect", effect ? std::string(diagnosis::mechanism_name(*effect)) : "none"},
+          {"parameter", op       ? nlohmann::json(op->parameter())
+                        : effect ? nlohmann::json(diagnosis::dem_perturbation(*effect).parameter)
+                                 : nlohmann::json(nullptr)},
+          {"value", effect ? nlohmann::json(value) : nlohmann::json(nullptr)},
+          {"rmse_increase", op ? nlohmann::json(rise) : nlohmann::json(nullptr)},
+          {"truth_seed", seed},
+          {"time_step", case_.dem.settings.time_step * synth_.time_step_factor},
+          {"full_scale_Pa", full_scale},
+          {"particles", truth.particles},
+          {"wall_s", truth.seconds},
+          {"files", files}};
+}
+
+} // namespace beltsim::app

@@ -1,0 +1,42 @@
+#pragma once
+// `beltsim synth CASE.prm --set ... --output DIR`: pad recordings, one TekScan ASCII export per
+// pad, of a hidden truth that differs from CASE in one effect, generated unlike the analysis:
+// other packings, a finer time step, white and AR(1) sensel noise, gain jitter between cycles,
+// 8-bit quantisation with a noise threshold.  With `synth/effect size = auto` the effect is
+// concealed: it raises the global RMSE against the truth by only `synth/concealed rise`.
+
+#include "app/command.h"
+#include "app/parameters/synth_parameters.h"
+#include "app/rig_case.h"
+
+namespace beltsim::app {
+
+class SynthCommand : public Command
+{
+public:
+  std::string name() const override { return "synth"; }
+  std::string summary() const override
+  {
+    return "TekScan pad recordings of a hidden-truth rig run with one concealed effect";
+  }
+  void declare_parameters(dealii::ParameterHandler& prm) const override;
+  void parse_parameters(dealii::ParameterHandler& prm) override;
+  nlohmann::json run(const RunContext& context) override;
+
+private:
+  // The pads' frame means and their 8-bit sensel frames, with the effect at size u applied.
+  struct Recording
+  {
+    std::vector<std::vector<double>> pad_means; // [pad][frame], read back from the counts [Pa]
+    std::vector<std::vector<std::vector<double>>> sensels; // [pad][frame][sensel] [Pa]
+  };
+  Recording record(const RigRun& truth, const diagnosis::Mechanism* effect, double u,
+                   double full_scale) const;
+  double rmse_rise(const RigRun& truth, const diagnosis::Mechanism& effect, double u,
+                   double full_scale) const;
+
+  RigCase case_;
+  SynthParameters synth_;
+};
+
+} // namespace beltsim::app

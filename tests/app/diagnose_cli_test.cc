@@ -1,0 +1,81 @@
+// `beltsim synth` then `beltsim diagnose` end to end on a cheap 10 mm rig case (5 Hz, short
+// settling), and their input validation: bad input exits 2 before anything runs, naming the
+// parameter or file.
+#include "tests/app/run_beltsim.h"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+namespace beltsim::test {
+namespace {
+
+const std::string rig_case = BELTSIM_SOURCE_DIR "/cases/rig_river_sand.prm ";
+const std::string sample = BELTSIM_SOURCE_DIR "/tests/recordings/data/iscan-7.50-left_bottom.csv";
+
+// Ten 0.2 s cycles after a short fill: the cheapest rig that still has a start-up cycle to drop,
+// 3 training cycles, a gap, 3 held-out cycles and one for the alignment.
+const std::string cheap = "--set threads=1 --set rig/frequency=5 --set \"fill/settle time=0.1\" "
+                          "--set \"fill/resettle time=0.05\" --set measurement/cycles=10 ";
+
+void expect_bad_input(const std::string& arguments, const std::string& named)
+{
+  const ProcessResult r = run_beltsim(arguments + " --check");
+  EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
+  EXPECT_NE(r.err.find(named), std::string::npos) << arguments << "\n" << r.err;
+}
+
+TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
+{
+  const std::string d = "diagnose " + rig_case;
+  expect_bad_input(d, "diagnosis/recordings");
+  expect_bad_input(d + "--recording \"left botom=" + sample + "\"", "left botom");
+  expect_bad_input(d + "--recording \"left bottom=/nonexistent.csv\"", "/nonexistent.csv");
+  expect_bad_input(d + "--recording \"left bottom=" + sample + "\"", "holds 0.6 cycles");
+  expect_bad_input(d + "--set \"diagnosis/mechanisms=gain\" --recording \"left bottom=" + sample +
+                       "\"",
+                   "unknown mechanism 'gain'");
+  expect_bad_input(d + "--set diagnosis/seeds=2 --recording \"left bottom=" + sample + "\"",
+                   "diagnosis/seeds");
+  expect_bad_input("rig " + rig_case + "--recording \"left bottom=" + sample + "\"",
+                   "--recording is an option of beltsim diagnose");
+  expect_bad_input("synth " + rig_case + "--set synth/effect=cohesion", "synth/effect size");
+  expect_bad_input("synth " + rig_case + "--set synth/effect=sensor_glue", "synth/effect");
+}
+
+TEST(DiagnoseCommand, NamesAConcealedHysteresisInSynthesisedRecordings)
+{
+  const std::string dir = fresh_directory("diagnose_cli");
+  const ProcessResult s =
+      run_beltsim("synth " + rig_case + cheap +
+                  "--set synth/effect=sensor_hysteresis --json --output " + dir + "/synth");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto truth = s.summary();
+  EXPECT_NEAR(truth["rmse_increase"].get<double>(), 0.125, 1e-3);
+  std::string recordings;
+  for (const char* pad : {"left bottom", "left top", "right bottom", "right top"})
+    recordings +=
+        std::string(" --recording \"") + pad + "=" + truth["files"][pad].get<std::string>() + "\"";
+  const ProcessResult r =
+      run_beltsim("diagnose " + rig_case + cheap + recordings + " --json --output " + dir + "/d");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto d = r.summary();
+  for (const char* key : {"mismatch", "located", "mechanism", "parameter", "estimate", "ci_low",
+                          "ci_high", "ranking", "detection_limits", "heldout_rmse_before_Pa",
+                          "heldout_rmse_after_Pa", "simulations", "wall_s"})
+    EXPECT_TRUE(d.contains(key)) << key;
+  EXPECT_EQ(d["simulations"].get<int>(), 3);
+  EXPECT_TRUE(d["mismatch"].get<bool>()) << d["sentence"];
+  EXPECT_EQ(d["mechanism"], "sensor_hysteresis") << d["sentence"];
+  EXPECT_EQ(d["parameter"], "sensor/hysteresis");
+  const double value = truth["value"].get<double>();
+  EXPECT_LE(d["ci_low"].get<double>(), value) << d["sentence"];
+  EXPECT_GE(d["ci_high"].get<double>(), value) << d["sentence"];
+  EXPECT_LT(d["heldout_rmse_after_Pa"].get<double>(), d["heldout_rmse_before_Pa"].get<double>());
+  namespace fs = std::filesystem;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "diagnosis.md"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "summary.json"));
+}
+
+} // namespace
+} // namespace beltsim::test
