@@ -1,8 +1,10 @@
 #include "diagnosis/trace_mechanisms.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace beltsim::diagnosis {
@@ -16,16 +18,43 @@ std::vector<double> phase_mean(const analysis::Series& s, const analysis::CycleC
   return analysis::phase_average(s.time, s.value, clock, operator_bins).mean;
 }
 
-// Linear interpolation between bin centres, circularly.
-double at_phase(const std::vector<double>& trace, double phase)
+// A pad's cycle as its mean and first harmonics, from its phase-averaged trace: smooth, so that
+// where it loads or unloads does not flip with the noise of a few cycles.
+struct CycleShape
 {
-  const int n = static_cast<int>(trace.size());
-  const double x = phase * n - 0.5;
-  const double i0 = std::floor(x);
-  const double w = x - i0;
-  const int a = ((static_cast<int>(i0) % n) + n) % n;
-  return (1.0 - w) * trace[a] + w * trace[(a + 1) % n];
-}
+  static constexpr int harmonics = 3;
+  double mean = 0.0;
+  std::array<double, harmonics> a{}, b{};
+
+  explicit CycleShape(const std::vector<double>& trace)
+  {
+    const double n = static_cast<double>(trace.size());
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      const double phi = (k + 0.5) / n, v = trace[k];
+      mean += v / n;
+      for (int h = 1; h <= harmonics; ++h) {
+        a[h - 1] += 2.0 / n * v * std::cos(2.0 * std::numbers::pi * h * phi);
+        b[h - 1] += 2.0 / n * v * std::sin(2.0 * std::numbers::pi * h * phi);
+      }
+    }
+  }
+  double swing(double phi) const // value minus mean
+  {
+    double s = 0.0;
+    for (int h = 1; h <= harmonics; ++h)
+      s += a[h - 1] * std::cos(2.0 * std::numbers::pi * h * phi) +
+           b[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi);
+    return s;
+  }
+  bool falling(double phi) const
+  {
+    double d = 0.0;
+    for (int h = 1; h <= harmonics; ++h)
+      d += h * (-a[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi) +
+                b[h - 1] * std::cos(2.0 * std::numbers::pi * h * phi));
+    return d < 0.0;
+  }
+};
 
 // The common frame of the operators: each sample of each pad mapped by `map(pad, i)`.
 template <class Map>
@@ -180,21 +209,13 @@ public:
   }
 
 private:
-  // p' = p (1 + u) while the pad unloads (its phase-averaged trace falls), p while it loads.
+  // p' = p (1 + u) while the pad unloads (its cycle shape falls), p while it loads.
   PadTraces hysteresis(const PadTraces& pads, double u) const
   {
-    std::vector<std::vector<double>> falling;
-    for (const analysis::Series& s : pads) {
-      const std::vector<double> m = phase_mean(s, c_.clock);
-      std::vector<double> f(m.size());
-      for (std::size_t b = 0; b < m.size(); ++b)
-        f[b] = m[(b + 1) % m.size()] < m[(b + m.size() - 1) % m.size()] ? 1.0 : 0.0;
-      falling.push_back(std::move(f));
-    }
+    const std::vector<CycleShape> shapes = cycle_shapes(pads);
     return map_samples(pads, [&](auto p, auto i) {
-      const double phase = c_.clock.phase(pads[p].time[i]);
-      const int b = std::min(operator_bins - 1, static_cast<int>(phase * operator_bins));
-      return pads[p].value[i] * (1.0 + u * falling[p][b]);
+      const bool unloading = shapes[p].falling(c_.clock.phase(pads[p].time[i]));
+      return pads[p].value[i] * (1.0 + (unloading ? u : 0.0));
     });
   }
 
@@ -202,19 +223,18 @@ private:
   // swing about its cycle mean scales with the travel: p' = p - u (p_phase(phase) - p_mean).
   PadTraces under_travel(const PadTraces& pads, double u) const
   {
-    std::vector<std::vector<double>> swing;
-    for (const analysis::Series& s : pads) {
-      std::vector<double> m = phase_mean(s, c_.clock);
-      double mean = 0.0;
-      for (double v : m)
-        mean += v / m.size();
-      for (double& v : m)
-        v -= mean;
-      swing.push_back(std::move(m));
-    }
+    const std::vector<CycleShape> shapes = cycle_shapes(pads);
     return map_samples(pads, [&](auto p, auto i) {
-      return pads[p].value[i] - u * at_phase(swing[p], c_.clock.phase(pads[p].time[i]));
+      return pads[p].value[i] - u * shapes[p].swing(c_.clock.phase(pads[p].time[i]));
     });
+  }
+
+  std::vector<CycleShape> cycle_shapes(const PadTraces& pads) const
+  {
+    std::vector<CycleShape> out;
+    for (const analysis::Series& s : pads)
+      out.emplace_back(phase_mean(s, c_.clock));
+    return out;
   }
 
   MechanismKind kind_;

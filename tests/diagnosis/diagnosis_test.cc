@@ -118,6 +118,50 @@ TEST_P(Concealed, IsNamedTopOneWithACiCoveringTheTruth)
 INSTANTIATE_TEST_SUITE_P(TraceMechanisms, Concealed, ::testing::ValuesIn(trace_kinds),
                          [](const auto& info) { return std::string(mechanism_name(info.param)); });
 
+// A DEM mechanism: its perturbed runs are the base runs' packings and noise (common random
+// numbers) with a change of the cycle's shape that rolling resistance +0.1 makes, here a second
+// harmonic of 30 Pa.  Concealed at a 12.5 % rise of the RMSE, it is named with a CI covering the
+// truth.
+TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
+{
+  const Case c(909);
+  const auto shape = [](std::size_t p, double phi) {
+    return 30.0 * std::sin(4.0 * std::numbers::pi * phi + static_cast<double>(p));
+  };
+  const auto perturb = [&](PadTraces traces, const analysis::CycleClock& clock, double w) {
+    for (std::size_t p = 0; p < traces.size(); ++p)
+      for (std::size_t i = 0; i < traces[p].time.size(); ++i)
+        traces[p].value[i] += w * shape(p, clock.phase(traces[p].time[i]));
+    return traces;
+  };
+  std::vector<PadTraces> perturbed;
+  for (const PadTraces& seed : c.sim)
+    perturbed.push_back(perturb(seed, c.rig.simulation_clock(), 1.0));
+  const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
+                             perturbed);
+  // The truth: the same change, at w steps, in the rig's own clock; w conceals it at 12.5 %.
+  const auto recording = [&](double w) {
+    std::mt19937_64 rng(1010);
+    return c.rig.recording(
+        rng, [&](PadTraces p) { return perturb(std::move(p), c.rig.recording_clock(), w); });
+  };
+  const double r0 = c.rig.rmse(recording(0.0));
+  double lo = 0.0, hi = 3.0;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (c.rig.rmse(recording(mid)) / r0 - 1.0 < concealed_rise ? lo : hi) = mid;
+  }
+  const double w = 0.5 * (lo + hi), truth = 0.3 + w * 0.1;
+  const Diagnosis d = c.run(recording(w), {&rolling});
+  SCOPED_TRACE(d.sentence);
+  ASSERT_FALSE(d.ranking.empty());
+  EXPECT_EQ(d.ranking.front().mechanism, "rolling_resistance");
+  EXPECT_EQ(d.mechanism, "rolling_resistance");
+  EXPECT_EQ(d.parameter, "material/rolling friction");
+  EXPECT_LE(d.ci_low, truth);
+  EXPECT_GE(d.ci_high, truth);
+}
+
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
 {
   int none = 0;
