@@ -202,7 +202,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"cycles_used", d.cycles},
       {"seeds", diagnosis_.seeds},
       {"z", d.z},
-      {"phase_bins", diagnosis_.settings.phase_bins},
+      {"phase_bins", d.phase_bins},
       {"traces", traces},
       {"sentence", d.sentence},
   };
@@ -237,7 +237,7 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
   std::ostringstream md;
   md << "# Diagnosis\n\n"
      << d.sentence << "\n\n## Where (z by pad and phase bin)\n\n"
-     << markdown_map(d, diagnosis_.settings.phase_bins)
+     << markdown_map(d, d.phase_bins)
      << "\nGlobal test: chi^2 = " << d.global.chi2 << " (" << d.global.null_mean
      << " expected), p = " << d.p_value
      << ".\n\n## Ranking (score test)\n\n| mechanism | LM | detection limit |\n|---|---|---|\n";

@@ -101,14 +101,16 @@ SynthCommand::Recording SynthCommand::record(const RigRun& truth,
   return out;
 }
 
-double SynthCommand::rmse_rise(const RigRun& truth, const diagnosis::Mechanism& effect, double u,
+double SynthCommand::rmse_rise(const RigRun& truth, const RigRun& reference,
+                               const diagnosis::Mechanism& effect, double u,
                                double full_scale) const
 {
-  // Against the truth's own frame means: what the recording adds to the simulation's error.
+  // Against a run of the case as it is, frame by frame: the global RMSE a rig engineer comparing
+  // simulation and recording computes, packing differences and DEM noise included.
   const auto rmse = [&](const Recording& r) {
     double sum = 0.0, n = 0.0;
-    for (std::size_t p = 0; p < truth.pads.size(); ++p) {
-      const std::vector<double> ref = frame_means(truth.pads[p], synth_.frame_interval);
+    for (std::size_t p = 0; p < reference.pads.size(); ++p) {
+      const std::vector<double> ref = frame_means(reference.pads[p], synth_.frame_interval);
       for (std::size_t f = 0; f < ref.size() && f < r.pad_means[p].size(); ++f, n += 1.0)
         sum += std::pow(r.pad_means[p][f] - ref[f], 2);
     }
@@ -142,7 +144,11 @@ nlohmann::json SynthCommand::run(const RunContext& context)
   // A sensor or rig-drive effect: its operator on the truth, sized to its value or concealed.
   std::unique_ptr<diagnosis::Mechanism> op;
   double u = 0.0, value = effect && synth_.effect_size ? *synth_.effect_size : 0.0;
+  std::optional<RigRun> reference;
   if (effect && !diagnosis::needs_simulation(*effect)) {
+    reference = case_.run(case_.dem.seed, case_.material, case_.dem.settings.time_step,
+                          case_.rig.settings.measurement.cycles, synth_.pads,
+                          "synth: the case as it is, for the RMSE");
     op = diagnosis::make_trace_mechanism(
         *effect, diagnosis::trace_context({truth.pads}, truth.clock, case_.rig.drive.stroke));
     if (synth_.effect_size) {
@@ -158,7 +164,8 @@ nlohmann::json SynthCommand::run(const RunContext& context)
       double lo = 0.0, hi = op->upper();
       for (int k = 0; k < 40; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (rmse_rise(truth, *op, mid, full_scale) < synth_.concealed_rise ? lo : hi) = mid;
+        (rmse_rise(truth, *reference, *op, mid, full_scale) < synth_.concealed_rise ? lo : hi) =
+            mid;
       }
       u = 0.5 * (lo + hi);
       value = op->reported(u);
@@ -181,7 +188,7 @@ nlohmann::json SynthCommand::run(const RunContext& context)
     output::write_file_atomically(context.output_dir / file, recordings::format_tekscan(movie));
     files[synth_.pads[p]] = (context.output_dir / file).string();
   }
-  const double rise = op ? rmse_rise(truth, *op, u, full_scale) : 0.0;
+  const double rise = op ? rmse_rise(truth, *reference, *op, u, full_scale) : 0.0;
   std::printf("Synth: %s%s, %zu pads, %zu frames each, truth seed %llu, time step %.3g s\n",
               effect ? std::string(diagnosis::mechanism_name(*effect)).c_str() : "no effect",
               op ? (", " + op->parameter() + " = " + std::to_string(value)).c_str() : "",
@@ -189,7 +196,7 @@ nlohmann::json SynthCommand::run(const RunContext& context)
               static_cast<unsigned long long>(seed),
               case_.dem.settings.time_step * synth_.time_step_factor);
   if (op)
-    std::printf("  global RMSE against the truth rises by %.1f %%\n", 100.0 * rise);
+    std::printf("  global RMSE against the case as it is rises by %.1f %%\n", 100.0 * rise);
   return {{"effect", effect ? std::string(diagnosis::mechanism_name(*effect)) : "none"},
           {"parameter", op       ? nlohmann::json(op->parameter())
                         : effect ? nlohmann::json(diagnosis::dem_perturbation(*effect).parameter)
@@ -200,7 +207,8 @@ nlohmann::json SynthCommand::run(const RunContext& context)
           {"time_step", case_.dem.settings.time_step * synth_.time_step_factor},
           {"full_scale_Pa", full_scale},
           {"particles", truth.particles},
-          {"wall_s", truth.seconds},
+          {"simulations", reference ? 2 : 1},
+          {"wall_s", truth.seconds + (reference ? reference->seconds : 0.0)},
           {"files", files}};
 }
 

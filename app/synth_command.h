@@ -3,7 +3,7 @@
 // pad, of a hidden truth that differs from CASE in one effect, generated unlike the analysis:
 // other packings, a finer time step, white and AR(1) sensel noise, gain jitter between cycles,
 // 8-bit quantisation with a noise threshold.  With `synth/effect size = auto` the effect is
-// concealed: it raises the global RMSE against the truth by only `synth/concealed rise`.
+// concealed: it raises the global RMSE against a run of CASE by only `synth/concealed rise`.
 
 #include "app/command.h"
 #include "app/parameters/synth_parameters.h"
@@ -32,8 +32,9 @@ private:
   };
   Recording record(const RigRun& truth, const diagnosis::Mechanism* effect, double u,
                    double full_scale) const;
-  double rmse_rise(const RigRun& truth, const diagnosis::Mechanism& effect, double u,
-                   double full_scale) const;
+  // Rise of the RMSE of the recorded pad means against `reference` with the effect at u.
+  double rmse_rise(const RigRun& truth, const RigRun& reference, const diagnosis::Mechanism& effect,
+                   double u, double full_scale) const;
 
   RigCase case_;
   SynthParameters synth_;

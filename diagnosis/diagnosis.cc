@@ -150,7 +150,14 @@ std::string format_windows(const std::vector<LocatedWindow>& located)
 Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& settings)
 {
   const int n_pads = static_cast<int>(input.pads.size());
-  const int bins = settings.phase_bins;
+  // At least two samples per bin and cycle: a bin a cycle misses drops that whole cycle.
+  const analysis::Series& first = input.recording.front();
+  const double dt = first.time.size() > 1 ? (first.time.back() - first.time.front()) /
+                                                static_cast<double>(first.time.size() - 1)
+                                          : 0.0;
+  const double per_cycle = dt > 0.0 ? 1.0 / (input.simulation_clock.frequency * dt) : 0.0;
+  const int bins =
+      std::max(4, std::min(settings.phase_bins, static_cast<int>(std::floor(per_cycle / 2.0))));
   if (n_pads == 0 || input.recording.size() != input.pads.size())
     throw std::invalid_argument("diagnose: one recorded series per pad is needed");
   if (input.simulation.empty())
@@ -165,6 +172,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                                         settings.discarded_cycles, settings.frequency_range);
   const CycleCells rec_cells = cycle_cells(input.recording, out.recording_clock, bins);
   out.cycles = static_cast<int>(rec_cells.rows());
+  out.phase_bins = bins;
   const SimulationModel model(input.simulation, input.simulation_clock, bins);
   const CellEstimate rec = recording_estimate(rec_cells);
   const CellEstimate& base = model.base();

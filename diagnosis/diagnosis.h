@@ -16,7 +16,7 @@ namespace beltsim::diagnosis {
 
 struct DiagnosisSettings
 {
-  int phase_bins = 20;
+  int phase_bins = 20; // fewer if the recording has under two samples per bin and cycle
   int discarded_cycles = 1;        // of the recording, from its first sample
   double frequency_range = 0.02;   // relative, about the simulation's drive frequency
   double alpha = 0.01;             // of the global test
@@ -61,6 +61,7 @@ struct Diagnosis
 {
   analysis::CycleClock recording_clock;
   int cycles = 0;        // complete cycles of the recording used
+  int phase_bins = 0;    // used
   GlobalTest global;     // the omnibus chi^2
   double p_value = 1.0;  // of "no mismatch": the omnibus and the candidates' score tests
   bool mismatch = false; // p_value < alpha

@@ -21,9 +21,11 @@ void SynthParameters::declare(dealii::ParameterHandler& prm)
   declare_quantity(prm, "effect size", "auto", dealii::Patterns::Anything(), "parameter's unit",
                    "The effect's parameter in the hidden truth (e.g. sensor/gain 1.05, "
                    "material/rolling friction 0.5); auto: the size that raises the global RMSE "
-                   "by `concealed rise` (sensor and rig-drive effects).");
+                   "against a run of the case by `concealed rise` (sensor and rig-drive "
+                   "effects).");
   declare_quantity(prm, "concealed rise", "0.125", Double(0.001, 1.0), "-",
-                   "Rise of the global RMSE against the truth that `auto` conceals the effect at.");
+                   "Rise of the global RMSE against a run of the case that `auto` conceals the "
+                   "effect at.");
   declare_quantity(prm, "noise seed", "1", Integer(0), "-", "Seed of the sensor noise.");
   declare_quantity(prm, "seed offset", "1000", Integer(1), "-",
                    "The truth's packing seed is dem/seed plus this: other packings.");
