@@ -197,19 +197,22 @@ nlohmann::json SynthCommand::run(const RunContext& context)
               case_.dem.settings.time_step * synth_.time_step_factor);
   if (op)
     std::printf("  global RMSE against the case as it is rises by %.1f %%\n", 100.0 * rise);
-  return {{"effect", effect ? std::string(diagnosis::mechanism_name(*effect)) : "none"},
-          {"parameter", op       ? nlohmann::json(op->parameter())
-                        : effect ? nlohmann::json(diagnosis::dem_perturbation(*effect).parameter)
-                                 : nlohmann::json(nullptr)},
-          {"value", effect ? nlohmann::json(value) : nlohmann::json(nullptr)},
-          {"rmse_increase", op ? nlohmann::json(rise) : nlohmann::json(nullptr)},
-          {"truth_seed", seed},
-          {"time_step", case_.dem.settings.time_step * synth_.time_step_factor},
-          {"full_scale_Pa", full_scale},
-          {"particles", truth.particles},
-          {"simulations", reference ? 2 : 1},
-          {"wall_s", truth.seconds + (reference ? reference->seconds : 0.0)},
-          {"files", files}};
+  nlohmann::json summary = {
+      {"effect", effect ? std::string(diagnosis::mechanism_name(*effect)) : "none"},
+      {"parameter", op       ? nlohmann::json(op->parameter())
+                    : effect ? nlohmann::json(diagnosis::dem_perturbation(*effect).parameter)
+                             : nlohmann::json(nullptr)},
+      {"value", effect ? nlohmann::json(value) : nlohmann::json(nullptr)},
+      {"rmse_increase", op ? nlohmann::json(rise) : nlohmann::json(nullptr)},
+      {"truth_seed", seed},
+      {"time_step", case_.dem.settings.time_step * synth_.time_step_factor},
+      {"full_scale_Pa", full_scale},
+      {"particles", truth.particles},
+      {"simulations", reference ? 2 : 1},
+      {"wall_s", truth.seconds + (reference ? reference->seconds : 0.0)},
+      {"files", files}};
+  output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
 }
 
 } // namespace beltsim::app
