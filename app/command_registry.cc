@@ -3,9 +3,11 @@
 #include "app/belt_command.h"
 #include "app/bench_command.h"
 #include "app/calibrate_command.h"
+#include "app/diagnose_command.h"
 #include "app/rig_command.h"
 #include "app/shear_command.h"
 #include "app/span_command.h"
+#include "app/synth_command.h"
 #include "app/theory_command.h"
 
 namespace beltsim::app {
@@ -21,6 +23,8 @@ std::vector<std::unique_ptr<Command>> make_commands()
   commands.push_back(std::make_unique<CalibrateCommand>());
   commands.push_back(std::make_unique<ShearCommand>());
   commands.push_back(std::make_unique<SpanCommand>());
+  commands.push_back(std::make_unique<SynthCommand>());
+  commands.push_back(std::make_unique<DiagnoseCommand>());
   return commands;
 }
 
