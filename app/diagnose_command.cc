@@ -237,9 +237,8 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
   std::ostringstream md;
   md << "# Diagnosis\n\n"
      << d.sentence << "\n\n## Where (z by pad and phase bin)\n\n"
-     << markdown_map(d, d.phase_bins)
-     << "\nGlobal test: chi^2 = " << d.global.chi2 << " (" << d.global.null_mean
-     << " expected), p = " << d.p_value
+     << markdown_map(d, d.phase_bins) << "\nGlobal test: chi^2 = " << d.global.chi2 << " ("
+     << d.global.null_mean << " expected), p = " << d.p_value
      << ".\n\n## Ranking (score test)\n\n| mechanism | LM | detection limit |\n|---|---|---|\n";
   for (const diagnosis::RankedMechanism& r : d.ranking) {
     md << "| " << r.mechanism << " | " << r.lm << " | ";
@@ -262,7 +261,8 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
      << " Pa).\n\n![traces](diagnosis.png)\n";
   output::write_file_atomically(dir / "diagnosis.md", md.str());
   output::run_plot_script("plot_diagnosis.py",
-                          {(dir / "summary.json").string(), (dir / "diagnosis.png").string()});
+                          {(dir / "summary.json").string(), (dir / "diagnosis.png").string()},
+                          {dir / "diagnosis.png"});
 }
 
 } // namespace beltsim::app
