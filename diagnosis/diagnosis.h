@@ -16,7 +16,7 @@ namespace beltsim::diagnosis {
 
 struct DiagnosisSettings
 {
-  int phase_bins = 20; // fewer if the recording has under two samples per bin and cycle
+  int phase_bins = 20;             // fewer if the recording has under two samples per bin and cycle
   int discarded_cycles = 1;        // of the recording, from its first sample
   double frequency_range = 0.02;   // relative, about the simulation's drive frequency
   double alpha = 0.01;             // of the global test
