@@ -118,12 +118,12 @@ void SpanCommand::parse_parameters(dealii::ParameterHandler& prm)
   const trough::TroughSection& t = belt_.span.trough;
   if (t.top_half_width() > 0.5 * t.belt_width() + 1e-12 || !(t.loaded_wing_length > 0.0))
     throw InputError("trough/loaded wing length: the belt is too short for the cross-section");
-  const double d = dem::make_size_distribution(material_.size_distribution)->max_diameter();
+  const auto sizes = dem::make_size_distribution(material_.size_distribution);
+  const double d = sizes->max_diameter();
   if (t.length * coupling_.spans < 4.0 * d)
     throw InputError("span/idler spacing: " + std::to_string(t.length) +
                      " m is too short for the DEM's periodic box (at least 4 particle diameters)");
-  dem_.check_time_step(materials(),
-                       dem::make_size_distribution(material_.size_distribution)->min_diameter());
+  dem_.check_time_step(materials(), sizes->min_diameter());
 }
 
 dem::MaterialTable SpanCommand::materials() const
@@ -216,10 +216,20 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       s.belt.material.density * s.belt.material.thickness * s.belt.trough.belt_width();
   const double q_g = r.fill.mass / (a * spans);
   const double din = din_f * a * g * (coupling_.idler_rotating_mass / a + q_b + q_g);
-  const theory::WedgePadPressures kh = theory::wedge_pad_pressures(
-      sim.top_face(),
-      {material_.internal_friction_angle, material_.wall_friction_angle, r.fill.bulk_density},
-      pads_.length);
+  // The wedge at Table 1's angle, and at the DEM material's own (where measured).
+  const auto wedge = [&](double phi) {
+    return theory::wedge_pad_pressures(
+        sim.top_face(), {phi, material_.wall_friction_angle, r.fill.bulk_density}, pads_.length);
+  };
+  const theory::WedgePadPressures kh = wedge(material_.internal_friction_angle);
+  const double phi_dem = material_.dem_internal_friction_angle;
+  const theory::WedgePadPressures kh_dem =
+      phi_dem > 0.0 ? wedge(phi_dem) : theory::WedgePadPressures{};
+
+  nlohmann::json span_profiles = nlohmann::json::array();
+  for (std::size_t k = 0; k < p.span_wing_pressure.size(); ++k)
+    span_profiles.push_back({{"wing_pressure_Pa", both(p.span_wing_pressure[k])},
+                             {"lateral_ratio", both(p.span_lateral_ratio[k])}});
 
   nlohmann::json history = nlohmann::json::array();
   for (const coupling::IterationRecord& h : r.history)
@@ -266,19 +276,28 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"rigid_lateral_ratio", k_rigid},
       {"kh_active_pressure_Pa", kh.active},
       {"kh_passive_pressure_Pa", kh.passive},
+      {"dem_internal_friction_angle_deg", phi_dem * degrees_per_radian},
+      {"kh_active_pressure_dem_phi_Pa", kh_dem.active},
+      {"kh_passive_pressure_dem_phi_Pa", kh_dem.passive},
       {"midspan_sag_m", sag},
       {"max_wing_rotation_deg", rotation},
-      {"flexure_resistance_N", r.flexure_energy / spans},
-      {"flexure_resistance_momentum_N", r.flexure_momentum / spans},
-      {"dissipation_N", r.dissipation / spans},
-      {"gravity_work_N", r.gravity_work / spans},
-      {"flexure_resistance_standard_error_N", r.flexure_energy_error / spans},
-      {"flexure_resistance_momentum_standard_error_N", r.flexure_momentum_error / spans},
-      {"dissipation_standard_error_N", r.dissipation_error / spans},
+      {"flexure_resistance_N", r.flexure_energy},
+      {"flexure_resistance_momentum_N", r.flexure_momentum},
+      {"dissipation_N", r.dissipation},
+      {"gravity_work_N", r.gravity_work},
+      {"flexure_resistance_standard_error_N", r.flexure_energy_error},
+      {"flexure_resistance_momentum_standard_error_N", r.flexure_momentum_error},
+      {"dissipation_standard_error_N", r.dissipation_error},
       {"profile_x_m", p.x},
       {"wing_pressure_profile_Pa", pressure},
       {"lateral_ratio_profile", k},
-      {"flexure_resistance_N_per_m", r.flexure_energy / (spans * a)},
+      {"span_profiles", span_profiles},
+      // Of one bin of one span's profile, the mean of both wings [Pa, -].
+      {"span_profile_wing_pressure_standard_error_Pa",
+       0.5 * std::hypot(p.span_wing_pressure_error[0], p.span_wing_pressure_error[1])},
+      {"span_profile_lateral_ratio_standard_error",
+       0.5 * std::hypot(p.span_lateral_ratio_error[0], p.span_lateral_ratio_error[1])},
+      {"flexure_resistance_N_per_m", r.flexure_energy / a},
       {"net_longitudinal_force_N", r.net_longitudinal_force},
       {"din22101_main_resistance_N", din},
       {"material_weight_N", r.material_weight},
@@ -317,6 +336,21 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
              p.pressure_across.size(), "Pa");
   }
   h5.write("/maps/distance_up_wing", p.pressure_across, "m");
+  // Each span of the box on its own: [span * along + bin].
+  for (int w = 0; w < 2; ++w) {
+    const std::string side = w == 0 ? "left" : "right";
+    std::vector<double> pressure, ratio;
+    for (std::size_t k = 0; k < p.span_wing_pressure.size(); ++k) {
+      pressure.insert(pressure.end(), p.span_wing_pressure[k][w].begin(),
+                      p.span_wing_pressure[k][w].end());
+      ratio.insert(ratio.end(), p.span_lateral_ratio[k][w].begin(),
+                   p.span_lateral_ratio[k][w].end());
+    }
+    h5.write("/spans/" + side + "_wing_pressure", pressure, p.span_wing_pressure.size(), p.x.size(),
+             "Pa");
+    h5.write("/spans/" + side + "_lateral_ratio", ratio, p.span_lateral_ratio.size(), p.x.size(),
+             "-");
+  }
   h5.write("/belt/x", p.belt_x, "m");
   h5.write("/belt/centre_sag", p.centre_sag, "m");
   std::vector<double> rotation_deg;
@@ -395,7 +429,19 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
               summary["flexure_resistance_momentum_N"].get<double>(),
               summary["dissipation_N"].get<double>(), summary["gravity_work_N"].get<double>(),
               summary["din22101_main_resistance_N"].get<double>());
-  std::printf("  vertical load on belt %.1f N, material weight %.1f N; particles lost %zu\n",
+  std::printf("  wing pressure: active minimum %.0f Pa, passive maximum %.0f Pa; wedge theory at "
+              "Table 1's %.1f deg: active %.0f, passive %.0f Pa",
+              summary["active_min_pressure_Pa"].get<double>(),
+              summary["passive_max_pressure_Pa"].get<double>(),
+              material_.internal_friction_angle * degrees_per_radian,
+              summary["kh_active_pressure_Pa"].get<double>(),
+              summary["kh_passive_pressure_Pa"].get<double>());
+  if (material_.dem_internal_friction_angle > 0.0)
+    std::printf("; at the DEM's own %.1f deg: active %.0f, passive %.0f Pa",
+                material_.dem_internal_friction_angle * degrees_per_radian,
+                summary["kh_active_pressure_dem_phi_Pa"].get<double>(),
+                summary["kh_passive_pressure_dem_phi_Pa"].get<double>());
+  std::printf("\n  vertical load on belt %.1f N, material weight %.1f N; particles lost %zu\n",
               r.belt_vertical_load, r.material_weight, r.particles_lost);
   std::fflush(stdout);
 }

@@ -15,12 +15,11 @@ BeltLoadSampler::BeltLoadSampler(const BeltWall& wall, const BeltWaveMotion& mot
 {
   impulse_.assign(fe.n_vertices(), dem::Vec3::Zero());
   for (auto& w : wing_)
-    w.assign(bins_.along * n_across_, 0.0);
+    w.assign(bins_.along * static_cast<std::size_t>(wall.spans()) * n_across_, 0.0);
 }
 
-void BeltLoadSampler::reset(double t)
+void BeltLoadSampler::reset()
 {
-  start_ = t;
   duration_ = 0.0;
   std::fill(impulse_.begin(), impulse_.end(), dem::Vec3::Zero());
   for (auto& w : wing_)
@@ -54,6 +53,7 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
   const dem::TriangleMesh& mesh = c.walls.mesh(wall_id_);
   const double a = wall_.period(), row = a / static_cast<double>(fe_rows_);
   const double bin_x = a / static_cast<double>(bins_.along);
+  const std::size_t box_bins = bins_.along * static_cast<std::size_t>(wall_.spans());
   c.wall_contacts.for_each([&](const dem::WallContactRecord& r) {
     if (r.wall != wall_id_)
       return;
@@ -76,8 +76,8 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
     const double s = up_wing(r.reference_point, wing);
     if (s < 0.0 || s >= bins_.across_width * static_cast<double>(n_across_))
       return;
-    const double x = motion_.lab_x(r.reference_point.x(), c.time);
-    const std::size_t ix = std::min(bins_.along - 1, static_cast<std::size_t>(x / bin_x));
+    const double x = motion_.box_x(r.reference_point.x(), c.time);
+    const std::size_t ix = std::min(box_bins - 1, static_cast<std::size_t>(x / bin_x));
     const std::size_t is = static_cast<std::size_t>(s / bins_.across_width);
     wing_[static_cast<std::size_t>(wing)][ix * n_across_ + is] += r.normal_force * c.dt;
   });
@@ -90,10 +90,12 @@ BeltLoadWindow BeltLoadSampler::window() const
   if (duration_ <= 0.0)
     return w;
   const double inv = 1.0 / duration_;
-  // The twin row (x = a) carries nothing: the FE ties it to the first.
+  // The FE solves one span: it takes the mean of the spans.  The twin row (x = a) carries
+  // nothing: the FE ties it to the first.
+  const double per_span = inv / static_cast<double>(wall_.spans());
   w.loads.forces.assign((fe_rows_ + 1) * fe_columns_, Eigen::Vector3d::Zero());
   for (std::size_t k = 0; k < impulse_.size() && k < fe_rows_ * fe_columns_; ++k)
-    w.loads.forces[k] = impulse_[k] * inv;
+    w.loads.forces[k] = impulse_[k] * per_span;
   const double bin_area = wall_.period() / static_cast<double>(bins_.along) * bins_.across_width;
   for (int s = 0; s < 2; ++s) {
     w.wing_pressure[s].resize(wing_[s].size());
@@ -128,7 +130,6 @@ BeltLoadWindow remainder(const BeltLoadWindow& whole, const BeltLoadWindow& part
 
 void BeltLoadSampler::write_state(dem::OutputArchive& out) const
 {
-  out.put(start_);
   out.put(duration_);
   out.put_vector(impulse_);
   for (const auto& w : wing_)
@@ -141,7 +142,6 @@ void BeltLoadSampler::write_state(dem::OutputArchive& out) const
 
 void BeltLoadSampler::read_state(dem::InputArchive& in)
 {
-  start_ = in.get<double>();
   duration_ = in.get<double>();
   in.get_vector(impulse_, impulse_.size(), "belt load impulses");
   for (auto& w : wing_)

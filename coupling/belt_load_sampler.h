@@ -25,9 +25,10 @@ struct WingBins
 struct BeltLoadWindow
 {
   double duration = 0.0; // [s]
-  fem::BeltLoads loads;  // mean force of the material on each FE surface vertex [N]
-  std::array<std::vector<double>, 2> wing_pressure; // [wing][along * n_across + across] [Pa]
-  double belt_power = 0.0;                          // mean sum of F . v_wall over belt contacts [W]
+  fem::BeltLoads loads;  // mean force of the material on each FE surface vertex, per span [N]
+  // [wing][along * n_across + across] [Pa]; `along` runs over the bins of all spans in the box.
+  std::array<std::vector<double>, 2> wing_pressure;
+  double belt_power = 0.0;                  // mean sum of F . v_wall over belt contacts [W]
   double absorbed_power = 0.0;              // mean power all contacts store or dissipate [W]
   double gravity_power = 0.0;               // mean power of gravity on the particles [W]
   dem::Vec3 belt_force = dem::Vec3::Zero(); // mean total force of the material on the belt [N]
@@ -45,8 +46,8 @@ public:
                   const trough::TroughSection& top_face, const fem::BeltSurface& fe,
                   const WingBins& bins, const dem::Vec3& gravity);
 
-  // Starts a new window at t.
-  void reset(double t);
+  // Starts a new window.
+  void reset();
   BeltLoadWindow window() const;
   const WingBins& bins() const { return bins_; }
   std::size_t across_bins() const { return n_across_; }
@@ -69,7 +70,7 @@ private:
   dem::Vec3 gravity_;
   WingBins bins_;
   std::size_t n_across_;
-  double start_ = 0.0, duration_ = 0.0;
+  double duration_ = 0.0;
   std::vector<dem::Vec3> impulse_;          // per FE vertex [N s]
   std::array<std::vector<double>, 2> wing_; // normal impulse per bin [N s]
   double belt_work_ = 0.0, absorbed_work_ = 0.0, gravity_work_ = 0.0;

@@ -39,10 +39,16 @@ double BeltWaveMotion::phase(double t) const
   return phase0_ + v0_ * tr + ramp + v1_ * std::max(0.0, t - t1_);
 }
 
-double BeltWaveMotion::lab_x(double material_x, double t) const
+double BeltWaveMotion::box_x(double material_x, double t) const
 {
   const double x = frame_ == Frame::belt ? material_x + phase(t) : material_x;
-  const double a = wall_.period();
+  const double box = wall_.period() * wall_.spans();
+  return x - box * std::floor(x / box);
+}
+
+double BeltWaveMotion::lab_x(double material_x, double t) const
+{
+  const double x = box_x(material_x, t), a = wall_.period();
   return x - a * std::floor(x / a);
 }
 

@@ -32,11 +32,13 @@ public:
   double speed(double t) const;
   // Distance the belt has run since the start [m].
   double phase(double t) const;
-  // Where along the span, in the lab frame, a belt point of material coordinate X is at t.
+  // Where along the periodic DEM box of all spans, in the lab frame, a belt point of material
+  // coordinate X is at t: in [0, spans a).
+  double box_x(double material_x, double t) const;
+  // The same within its idler span: in [0, a).
   double lab_x(double material_x, double t) const;
-  // The shape the belt takes at t, and the one it is blending into.
+  // The shape the belt takes at t.
   PeriodicBeltField shape(double t) const;
-  const PeriodicBeltField& target() const { return to_; }
 
   void place(const dem::MeshMotionContext& c, dem::TriangleMesh& mesh) override;
   void write_state(dem::OutputArchive& out) const override;

@@ -13,16 +13,23 @@ constexpr double cutoff = 3.0; // kernel widths
 constexpr double gauss_s[3] = {0.1127016653792583, 0.5, 0.8872983346207417};
 constexpr double gauss_w[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
+double lateral_to_vertical(const dem::Mat3& s)
+{
+  return s(2, 2) > 0.0 ? s(1, 1) / s(2, 2) : 0.0;
+}
+
 } // namespace
 
 CoarseGrainedStress::CoarseGrainedStress(std::vector<StressProbe> probes, std::size_t bins_along,
-                                         double period, double kernel_width)
-    : probes_(std::move(probes)), bins_(bins_along), period_(period), width_(kernel_width)
+                                         double span_length, int spans, double kernel_width)
+    : probes_(std::move(probes)), bins_(bins_along), spans_(spans), span_length_(span_length),
+      width_(kernel_width)
 {
-  if (bins_ == 0 || !(period > 0.0) || !(kernel_width > 0.0))
-    throw std::invalid_argument("CoarseGrainedStress: bins, period and width must be positive");
+  if (bins_ == 0 || spans < 1 || !(span_length > 0.0) || !(kernel_width > 0.0))
+    throw std::invalid_argument(
+        "CoarseGrainedStress: bins, spans, span length and width must be positive");
   // Gaussian in 2-D cut at 3w (its integral is 1 - exp(-9/2)) and a box of the bin's length.
-  const double bin = period_ / static_cast<double>(bins_);
+  const double bin = span_length_ / static_cast<double>(bins_);
   norm_ = 1.0 / (2.0 * std::numbers::pi * width_ * width_ *
                  (1.0 - std::exp(-0.5 * cutoff * cutoff)) * bin);
   reset();
@@ -30,7 +37,7 @@ CoarseGrainedStress::CoarseGrainedStress(std::vector<StressProbe> probes, std::s
 
 void CoarseGrainedStress::reset()
 {
-  sum_.assign(probes_.size() * bins_, dem::Mat3::Zero());
+  sum_.assign(probes_.size() * static_cast<std::size_t>(spans_) * bins_, dem::Mat3::Zero());
   samples_ = 0;
 }
 
@@ -51,9 +58,10 @@ void CoarseGrainedStress::add_branch(const dem::Vec3& force, const dem::Vec3& fr
       const double d2 = (ey * ey + ez * ez) / (width_ * width_);
       if (d2 > cutoff * cutoff)
         continue;
-      const double x = motion.lab_x(r.x(), t);
-      const std::size_t b = std::min(bins_ - 1, static_cast<std::size_t>(x / period_ * bins_));
-      sum_[p * bins_ + b] += gauss_w[q] * norm_ * std::exp(-0.5 * d2) * fb;
+      const std::size_t box_bins = static_cast<std::size_t>(spans_) * bins_;
+      const double x = motion.box_x(r.x(), t) / span_length_ * static_cast<double>(bins_);
+      const std::size_t b = std::min(box_bins - 1, static_cast<std::size_t>(x));
+      sum_[p * box_bins + b] += gauss_w[q] * norm_ * std::exp(-0.5 * d2) * fb;
     }
   }
 }
@@ -86,15 +94,31 @@ void CoarseGrainedStress::merge(const CoarseGrainedStress& other)
   samples_ += other.samples_;
 }
 
+dem::Mat3 CoarseGrainedStress::mean(std::size_t p, std::size_t b, int span) const
+{
+  if (b >= bins_ || span < 0 || span >= spans_)
+    throw std::out_of_range("CoarseGrainedStress: no such bin or span");
+  const std::size_t k =
+      (p * static_cast<std::size_t>(spans_) + static_cast<std::size_t>(span)) * bins_ + b;
+  return samples_ == 0 ? dem::Mat3::Zero() : dem::Mat3(sum_.at(k) / samples_);
+}
+
 dem::Mat3 CoarseGrainedStress::mean(std::size_t p, std::size_t b) const
 {
-  return samples_ == 0 ? dem::Mat3::Zero() : dem::Mat3(sum_.at(p * bins_ + b) / samples_);
+  dem::Mat3 sum = dem::Mat3::Zero();
+  for (int span = 0; span < spans_; ++span)
+    sum += mean(p, b, span);
+  return sum / spans_;
+}
+
+double CoarseGrainedStress::lateral_ratio(std::size_t p, std::size_t b, int span) const
+{
+  return lateral_to_vertical(mean(p, b, span));
 }
 
 double CoarseGrainedStress::lateral_ratio(std::size_t p, std::size_t b) const
 {
-  const dem::Mat3 s = mean(p, b);
-  return s(2, 2) > 0.0 ? s(1, 1) / s(2, 2) : 0.0;
+  return lateral_to_vertical(mean(p, b));
 }
 
 } // namespace beltsim::coupling

@@ -22,8 +22,9 @@ struct StressProbe
 class CoarseGrainedStress
 {
 public:
-  CoarseGrainedStress(std::vector<StressProbe> probes, std::size_t bins_along, double period,
-                      double kernel_width);
+  // `bins_along` bins over each of `spans` idler spans of length `span_length` in the periodic box.
+  CoarseGrainedStress(std::vector<StressProbe> probes, std::size_t bins_along, double span_length,
+                      int spans, double kernel_width);
 
   // Adds one sample of the DEM's current contacts; the DEM must have kept its pair forces for the
   // step just taken (DemSystem::keep_pair_forces).
@@ -33,10 +34,14 @@ public:
   void merge(const CoarseGrainedStress& other);
   std::size_t samples() const { return samples_; }
   std::size_t probes() const { return probes_.size(); }
-  std::size_t bins() const { return bins_; }
-  // Mean stress over the samples at probe p in bin b [Pa].
+  std::size_t bins() const { return bins_; } // per span
+  int spans() const { return spans_; }
+  // Mean stress over the samples at probe p in bin b of span `span` [Pa].
+  dem::Mat3 mean(std::size_t p, std::size_t b, int span) const;
+  // The same, the mean over the spans.
   dem::Mat3 mean(std::size_t p, std::size_t b) const;
-  // sigma_yy / sigma_zz: the lateral-to-vertical stress ratio K.
+  // sigma_yy / sigma_zz: the lateral-to-vertical stress ratio K, in one span or of the spans' mean.
+  double lateral_ratio(std::size_t p, std::size_t b, int span) const;
   double lateral_ratio(std::size_t p, std::size_t b) const;
 
 private:
@@ -46,8 +51,9 @@ private:
 
   std::vector<StressProbe> probes_;
   std::size_t bins_;
-  double period_, width_, norm_;
-  std::vector<dem::Mat3> sum_; // [probe * bins + bin]
+  int spans_;
+  double span_length_, width_, norm_;
+  std::vector<dem::Mat3> sum_; // [(probe * spans + span) * bins + bin]
   std::size_t samples_ = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "coupling/periodic_belt_field.h"
 
+#include "coupling/root_mean_square.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -79,18 +81,12 @@ PeriodicBeltField PeriodicBeltField::blended(const PeriodicBeltField& other, dou
 
 double PeriodicBeltField::rms() const
 {
-  double sum = 0.0;
-  for (const Vec3& u : u_)
-    sum += u.squaredNorm();
-  return u_.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(u_.size()));
+  return coupling::rms(u_);
 }
 
 double PeriodicBeltField::rms_difference(const PeriodicBeltField& other) const
 {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < u_.size(); ++k)
-    sum += (u_[k] - other.u_.at(k)).squaredNorm();
-  return u_.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(u_.size()));
+  return coupling::rms_difference(u_, other.u_);
 }
 
 std::vector<double> PeriodicBeltField::flat() const

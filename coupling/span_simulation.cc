@@ -1,5 +1,6 @@
 #include "coupling/span_simulation.h"
 
+#include "coupling/root_mean_square.h"
 #include "dem/system/restart.h"
 #include "rig/rig_geometry.h"
 
@@ -16,22 +17,6 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double rms(const std::vector<Eigen::Vector3d>& f)
-{
-  double sum = 0.0;
-  for (const auto& v : f)
-    sum += v.squaredNorm();
-  return f.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(f.size()));
-}
-
-double rms_difference(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
-{
-  double sum = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    sum += (a[k] - b.at(k)).squaredNorm();
-  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
 }
 
 // Resultant force per measuring bin along the span and per panel: the load measure of the
@@ -116,7 +101,8 @@ SpanSimulation::SpanSimulation(const SpanSettings& s, const dem::DemSettings& de
         3.0 * s_.stress_width * trough::TroughSection::inward_normal(wing, top_.wing_angle);
     probes.push_back({p.x(), p.y()});
   }
-  stress_ = std::make_unique<CoarseGrainedStress>(probes, s_.bins.along, a, s_.stress_width);
+  stress_ =
+      std::make_unique<CoarseGrainedStress>(probes, s_.bins.along, a, s_.spans, s_.stress_width);
   stress_first_ = std::make_unique<CoarseGrainedStress>(*stress_);
   stress_second_ = std::make_unique<CoarseGrainedStress>(*stress_);
 }
@@ -157,7 +143,7 @@ bool SpanSimulation::run_window(Window& w)
   const long chunk = std::max(block, (s_.coupling.stagger_steps / block) * block);
   const auto t0 = std::chrono::steady_clock::now();
   double fe = 0.0;
-  sampler_->reset(dem_.time());
+  sampler_->reset();
   stress_first_->reset();
   stress_second_->reset();
   BeltLoadWindow chunk_start = sampler_->window();
@@ -199,6 +185,7 @@ void SpanSimulation::measure(const Window& w)
 {
   SpanProfiles& p = results_.profiles;
   const std::size_t n = s_.bins.along, m = sampler_->across_bins();
+  const int spans = s_.spans;
   const double a = s_.belt.trough.length, ds = s_.bins.across_width;
   p.x.resize(n);
   for (std::size_t b = 0; b < n; ++b)
@@ -206,6 +193,13 @@ void SpanSimulation::measure(const Window& w)
   p.pressure_across.resize(m);
   for (std::size_t k = 0; k < m; ++k)
     p.pressure_across[k] = (k + 0.5) * ds;
+  // The wing maps run over the bins of every span; a profile is the mean over the spans.
+  const auto fold = [&](const std::vector<double>& map) {
+    std::vector<double> mean(n * m, 0.0);
+    for (std::size_t k = 0; k < map.size(); ++k)
+      mean[k % (n * m)] += map[k] / spans;
+    return mean;
+  };
   // Mean of the bins whose centres lie in [lo, hi) up the wing.
   const auto band = [&](const std::vector<double>& map, std::size_t b, double lo, double hi) {
     double sum = 0.0;
@@ -217,40 +211,66 @@ void SpanSimulation::measure(const Window& w)
       }
     return count > 0 ? sum / count : 0.0;
   };
+  const double loaded = top_.loaded_wing_length;
+  p.span_wing_pressure.assign(static_cast<std::size_t>(spans), {});
+  p.span_lateral_ratio.assign(static_cast<std::size_t>(spans), {});
   for (int s = 0; s < 2; ++s) {
-    p.wing_pressure_map[s] = w.whole.wing_pressure[s];
+    const std::size_t wing = static_cast<std::size_t>(s);
+    p.wing_pressure_map[s] = fold(w.whole.wing_pressure[s]);
     p.wing_pressure[s].resize(n);
     p.bottom_pad[s].resize(n);
     p.top_pad[s].resize(n);
     p.lateral_ratio[s].resize(n);
     for (std::size_t b = 0; b < n; ++b) {
-      p.wing_pressure[s][b] = band(w.whole.wing_pressure[s], b, 0.0, top_.loaded_wing_length);
+      p.wing_pressure[s][b] = band(p.wing_pressure_map[s], b, 0.0, loaded);
       p.bottom_pad[s][b] =
-          band(w.whole.wing_pressure[s], b, s_.bottom_pad, s_.bottom_pad + s_.pad_length);
-      p.top_pad[s][b] = band(w.whole.wing_pressure[s], b, s_.top_pad, s_.top_pad + s_.pad_length);
-      p.lateral_ratio[s][b] = stress_->lateral_ratio(static_cast<std::size_t>(s), b);
+          band(p.wing_pressure_map[s], b, s_.bottom_pad, s_.bottom_pad + s_.pad_length);
+      p.top_pad[s][b] = band(p.wing_pressure_map[s], b, s_.top_pad, s_.top_pad + s_.pad_length);
+      p.lateral_ratio[s][b] = stress_->lateral_ratio(wing, b);
+    }
+    for (int k = 0; k < spans; ++k) {
+      auto& pressure = p.span_wing_pressure[static_cast<std::size_t>(k)][s];
+      auto& ratio = p.span_lateral_ratio[static_cast<std::size_t>(k)][s];
+      for (std::size_t b = 0; b < n; ++b) {
+        pressure.push_back(band(w.whole.wing_pressure[s], k * n + b, 0.0, loaded));
+        ratio.push_back(stress_->lateral_ratio(wing, b, k));
+      }
     }
   }
   p.rigid_lateral_ratio = rigid_k_;
   // Pooled over the bins: the standard error of one bin's window mean, half the rms difference
-  // of its two half-window means.
+  // of its two half-window means; of the spans' mean, and of one span.
   for (int sw = 0; sw < 2; ++sw) {
-    double dp = 0.0, dk = 0.0;
+    const std::size_t wing = static_cast<std::size_t>(sw);
+    const std::vector<double> first = fold(w.first_half.wing_pressure[sw]);
+    const std::vector<double> second = fold(w.second_half.wing_pressure[sw]);
+    double dp = 0.0, dk = 0.0, dp_span = 0.0, dk_span = 0.0;
     for (std::size_t b = 0; b < n; ++b) {
-      const double p1 = band(w.first_half.wing_pressure[sw], b, 0.0, top_.loaded_wing_length);
-      const double p2 = band(w.second_half.wing_pressure[sw], b, 0.0, top_.loaded_wing_length);
-      const double k1 = stress_first_->lateral_ratio(static_cast<std::size_t>(sw), b);
-      const double k2 = stress_second_->lateral_ratio(static_cast<std::size_t>(sw), b);
-      dp += (p1 - p2) * (p1 - p2);
-      dk += (k1 - k2) * (k1 - k2);
+      dp += std::pow(band(first, b, 0.0, loaded) - band(second, b, 0.0, loaded), 2);
+      dk += std::pow(stress_first_->lateral_ratio(wing, b) - stress_second_->lateral_ratio(wing, b),
+                     2);
+      for (int k = 0; k < spans; ++k) {
+        const std::size_t bk = k * n + b;
+        dp_span += std::pow(band(w.first_half.wing_pressure[sw], bk, 0.0, loaded) -
+                                band(w.second_half.wing_pressure[sw], bk, 0.0, loaded),
+                            2);
+        dk_span += std::pow(stress_first_->lateral_ratio(wing, b, k) -
+                                stress_second_->lateral_ratio(wing, b, k),
+                            2);
+      }
     }
-    p.wing_pressure_error[sw] = 0.5 * std::sqrt(dp / static_cast<double>(n));
-    p.lateral_ratio_error[sw] = 0.5 * std::sqrt(dk / static_cast<double>(n));
+    const double bins = static_cast<double>(n);
+    p.wing_pressure_error[sw] = 0.5 * std::sqrt(dp / bins);
+    p.lateral_ratio_error[sw] = 0.5 * std::sqrt(dk / bins);
+    p.span_wing_pressure_error[sw] = 0.5 * std::sqrt(dp_span / (bins * spans));
+    p.span_lateral_ratio_error[sw] = 0.5 * std::sqrt(dk_span / (bins * spans));
   }
 
-  const double v = s_.belt.operation.speed;
+  // Powers over the box, divided by v and shared among its spans.
+  const double v = s_.belt.operation.speed * spans;
   const PeriodicBeltField shape = motion_->shape(dem_.time());
-  // Momentum: the material's load against the belt's direction of motion along the sag.
+  // Momentum: the material's load against the belt's direction of motion along the sag (the
+  // loads are already the spans' mean).
   const std::size_t cols = reference_.n_across;
   const auto momentum = [&](const BeltLoadWindow& lw) {
     double sum = 0.0;
@@ -355,9 +375,10 @@ bool SpanSimulation::run()
       return false;
     removed_after_fill_ = dem_.removed_particles();
     // Ramp the belt up to speed, then let the flow over the idlers settle for half a transit.
-    run_.set_stage("speed ramp");
+    const double ramp = s_.speed_ramp_time + 0.5 * transit_time();
+    run_.set_stage("speed ramp", std::lround(ramp / dem_.settings().time_step));
     motion_->ramp_speed(dem_.time(), s_.speed_ramp_time, s_.belt.operation.speed);
-    if (!run_.advance_to(dem_.time() + s_.speed_ramp_time + 0.5 * transit_time()))
+    if (!run_.advance_to(dem_.time() + ramp))
       return false;
     current_ = motion_->shape(dem_.time());
     aitken_ = std::make_unique<AitkenRelaxation>(c.relaxation);
@@ -365,7 +386,7 @@ bool SpanSimulation::run()
   }
   bool interrupted = false;
   while (next_iteration_ <= c.max_iterations) {
-    run_.set_stage("iteration " + std::to_string(next_iteration_));
+    run_.set_stage("iteration " + std::to_string(next_iteration_), window_steps());
     Window w;
     if (!run_window(w)) {
       interrupted = true;
@@ -379,7 +400,8 @@ bool SpanSimulation::run()
       break;
     }
     if (c.mode == CouplingMode::steady && next_iteration_ <= c.max_iterations) {
-      run_.set_stage("blend " + std::to_string(next_iteration_ - 1));
+      run_.set_stage("blend " + std::to_string(next_iteration_ - 1),
+                     std::lround(c.ramp_time / dem_.settings().time_step));
       motion_->blend_to(dem_.time(), c.ramp_time, current_);
       const auto t_blend = std::chrono::steady_clock::now();
       if (!run_.advance_to(dem_.time() + c.ramp_time)) {
@@ -408,7 +430,7 @@ bool SpanSimulation::run()
 
 namespace {
 
-constexpr const char* restart_magic = "beltsim span restart 1";
+constexpr const char* restart_magic = "beltsim span restart 2";
 
 } // namespace
 

@@ -79,8 +79,12 @@ struct SpanProfiles
   std::array<double, 2> rigid_lateral_ratio{};            // K of the rigid window, span mean [-]
   // Standard errors of one bin's value from the window's two halves (pooled over the bins).
   std::array<double, 2> wing_pressure_error{}, lateral_ratio_error{};
-  std::vector<double> pressure_across;                   // bin centres up the wing [m]
-  std::array<std::vector<double>, 2> wing_pressure_map;  // [along * across] [Pa]
+  std::vector<double> pressure_across;                  // bin centres up the wing [m]
+  std::array<std::vector<double>, 2> wing_pressure_map; // [along * across] [Pa]
+  // Each span of the box on its own (one entry for a single span): the profiles and their pooled
+  // standard errors, so that the spans of a multi-span box can be compared.
+  std::vector<std::array<std::vector<double>, 2>> span_wing_pressure, span_lateral_ratio;
+  std::array<double, 2> span_wing_pressure_error{}, span_lateral_ratio_error{};
   std::vector<double> belt_x, centre_sag, wing_rotation; // FE [m, m, rad]
 };
 
@@ -90,15 +94,17 @@ struct SpanResults
   int iterations = 0;
   std::vector<IterationRecord> history;
   SpanProfiles profiles;
-  rig::FillReport fill;                // fill.lost: spilled over the wing edges while filling
-  double material_weight = 0.0;        // m g of the particles on the belt [N]
-  double belt_vertical_load = 0.0;     // mean vertical force of the material on the belt [N]
-  double flexure_energy = 0.0;         // mean belt power / v, per DEM box [N]
-  double flexure_momentum = 0.0;       // -sum f . t over the FE vertices, per DEM box [N]
-  double dissipation = 0.0;            // mean power the contacts absorb / v [N]
-  double gravity_work = 0.0;           // mean power of gravity / v: a compacting bed's share [N]
-  double net_longitudinal_force = 0.0; // mean x-force of the material on the belt [N]
-  // Standard errors of the three from the window's halves [N].
+  rig::FillReport fill;            // fill.lost: spilled over the wing edges while filling
+  double material_weight = 0.0;    // m g of the particles on the belt [N]
+  double belt_vertical_load = 0.0; // mean vertical force of the material on the belt [N]
+  // Per idler span:
+  double flexure_energy = 0.0;   // mean belt power / v [N]
+  double flexure_momentum = 0.0; // -sum f . t over the FE vertices [N]
+  double dissipation = 0.0;      // mean power the contacts absorb / v [N]
+  double gravity_work = 0.0;     // mean power of gravity / v: a compacting bed's share [N]
+  // Over the whole box: mean x-force of the material on the belt [N].
+  double net_longitudinal_force = 0.0;
+  // Standard errors of the three per span, from the window's halves [N].
   double flexure_energy_error = 0.0, flexure_momentum_error = 0.0, dissipation_error = 0.0;
   std::vector<double> roll_forces;       // loaded: centre, left, right [N]
   std::vector<double> empty_roll_forces; // the empty belt's

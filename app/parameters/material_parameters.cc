@@ -46,6 +46,10 @@ void MaterialParameters::declare(dealii::ParameterHandler& prm)
                     "Name of the bulk solid, used in reports.");
   declare_quantity(prm, "internal friction angle", "46", Double(1, 89), "deg",
                    "Angle of internal friction of the bulk solid, phi_i.");
+  declare_quantity(prm, "dem internal friction angle", "0", Double(0, 89), "deg",
+                   "Angle of internal friction of the DEM material (the spheres) as `beltsim "
+                   "shear` measures it; 0: not measured. Where it is set, the span also compares "
+                   "its wing pressures with the wedge theory at this angle.");
   declare_quantity(prm, "wall friction angle", "26", Double(0, 89), "deg",
                    "Friction angle between bulk solid and belt, phi_w. The DEM particle-belt "
                    "friction coefficient is tan(phi_w).");
@@ -93,6 +97,7 @@ void MaterialParameters::parse(dealii::ParameterHandler& prm)
   prm.enter_subsection("material");
   name = prm.get("name");
   internal_friction_angle = get_angle(prm, "internal friction angle");
+  dem_internal_friction_angle = get_angle(prm, "dem internal friction angle");
   wall_friction_angle = get_angle(prm, "wall friction angle");
   bulk_density = prm.get_double("bulk density");
   solids_density = prm.get_double("solids density");

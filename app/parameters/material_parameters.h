@@ -18,7 +18,9 @@ struct MaterialParameters
   // Bulk behaviour (wedge theory).
   double internal_friction_angle; ///< φ_i [rad]
   double wall_friction_angle;     ///< φ_w, bulk solid on belt [rad]
-  double bulk_density;            ///< [kg/m³]
+  /// φ_i of the DEM material as `beltsim shear` measures it [rad]; 0: not measured.
+  double dem_internal_friction_angle;
+  double bulk_density; ///< [kg/m³]
   // Particles (DEM).
   double solids_density; ///< particle density [kg/m³]
   dem::SizeDistributionSettings size_distribution;

@@ -20,6 +20,14 @@ void RunControl::set_checkpoint(long every, long origin_step, std::function<void
   checkpoint_ = std::move(write);
 }
 
+void RunControl::set_stage(std::string stage, long stage_steps)
+{
+  stage_ = std::move(stage);
+  stage_steps_ = stage_steps;
+  stage_start_ = done_;
+  stage_clock_ = clock::now();
+}
+
 double RunControl::elapsed_seconds() const
 {
   return std::chrono::duration<double>(clock::now() - start_).count();
@@ -56,13 +64,19 @@ void RunControl::report()
 {
   last_ = clock::now();
   const double elapsed = elapsed_seconds();
-  const long total = planned_ > 0 ? planned_ : advance_end_;
-  const double eta = elapsed / static_cast<double>(done_) * static_cast<double>(total - done_);
+  const bool staged = stage_steps_ > 0;
+  const long done = staged ? done_ - stage_start_ : done_;
+  const long total = staged ? stage_steps_ : (planned_ > 0 ? planned_ : advance_end_);
+  const double spent =
+      staged ? std::chrono::duration<double>(last_ - stage_clock_).count() : elapsed;
+  const double eta =
+      done > 0 ? spent / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
   char line[256];
   std::snprintf(line, sizeof line,
-                "%s: %s%st = %.4g s, step %ld/%ld, %.3g particle-steps/s, ETA %.0f s",
-                label_.c_str(), stage_.c_str(), stage_.empty() ? "" : ", ", dem_.time(), done_,
-                total, particle_steps_ / elapsed, std::max(0.0, eta));
+                "%s: %s%st = %.4g s, step %ld/%ld%s, %.3g particle-steps/s, ETA %.0f s%s",
+                label_.c_str(), stage_.c_str(), stage_.empty() ? "" : ", ", dem_.time(), done,
+                total, staged ? " of the stage" : "", particle_steps_ / elapsed, std::max(0.0, eta),
+                staged ? " (stage)" : "");
   *out_ << line;
   if (status_)
     *out_ << ", " << status_();

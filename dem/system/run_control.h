@@ -22,7 +22,10 @@ public:
   RunControl(DemSystem& dem, std::ostream* progress, std::string label, long planned_steps = 0,
              double interval_seconds = 10.0);
 
-  void set_stage(std::string stage) { stage_ = std::move(stage); }
+  void set_stage(std::string stage) { set_stage(std::move(stage), 0); }
+  // A stage of known length: the progress line then counts its steps and gives its ETA, for
+  // runs whose total is open (a coupling that iterates until it converges).
+  void set_stage(std::string stage, long stage_steps);
   void set_planned_steps(long steps) { planned_ = steps; }
   // Appended to every progress line, e.g. the cycle of an oscillation or a servo's stress.
   void set_status(std::function<std::string()> status) { status_ = std::move(status); }
@@ -53,6 +56,8 @@ private:
   long checkpoint_every_ = 0, checkpoint_origin_ = 0;
   std::function<void()> checkpoint_;
   long done_ = 0, advance_end_ = 0;
+  long stage_steps_ = 0, stage_start_ = 0;
+  clock::time_point stage_clock_;
   double particle_steps_ = 0.0;
   clock::time_point start_, last_;
 };

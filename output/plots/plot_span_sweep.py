@@ -23,7 +23,8 @@ def main(sweep_dir):
         for path in glob.glob(os.path.join(sweep_dir, prefix + "_*.json")):
             with open(path) as f:
                 s = json.load(f)
-            per_m = 1.0 / (s["idler_spacing_m"] * s["spans"])
+            # The summary's resistances are per idler span.
+            per_m = 1.0 / s["idler_spacing_m"]
             rows.append((s[key] * scale, s["flexure_resistance_N"] * per_m,
                          s["flexure_resistance_standard_error_N"] * per_m,
                          s["din22101_main_resistance_N"] / s["idler_spacing_m"]))

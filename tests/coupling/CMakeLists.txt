@@ -14,10 +14,13 @@ target_link_libraries(span_test PRIVATE beltsim_run_process GTest::gtest_main)
 target_include_directories(span_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(span_test PRIVATE BELTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(span_test beltsim)
-# Two entries that ctest can run side by side: the CI case's runs, and the 1.2 m tension pair.
+# Entries that ctest can run side by side: the CI case's runs, the 1.2 m tension pair, and the
+# one- and three-span boxes.
 add_test(NAME coupling_span COMMAND span_test --gtest_filter=Span.*
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 add_test(NAME coupling_span_tension COMMAND span_test --gtest_filter=SpanTension.*
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-set_tests_properties(coupling_span coupling_span_tension PROPERTIES
+add_test(NAME coupling_span_periodicity COMMAND span_test --gtest_filter=SpanPeriodicity.*
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(coupling_span coupling_span_tension coupling_span_periodicity PROPERTIES
                      TIMEOUT 1800 ENVIRONMENT "OMP_NUM_THREADS=1")

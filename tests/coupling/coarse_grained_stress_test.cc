@@ -37,27 +37,34 @@ TEST(CoarseGrainedStress, EqualsTheStressOfAUniformlyCompressedLattice)
   ASSERT_GT(fz, fy);
 
   // A kernel narrower than the lattice spacing d would alias the lattice: its k = 2 pi / d
-  // harmonic survives by exp(-2 pi^2 w^2 / d^2), 0.1 % at w = 0.6 d.
-  const double period = nx * dx, width = 0.006;
-  const BeltWall wall = [&] {
-    fem::BeltSurface surface;
-    surface.n_along = 6;
-    surface.n_across = 2;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 2; ++j)
-        surface.positions.emplace_back(period * i / 5.0, j - 0.5, -1.0);
-    return BeltWall(surface, period, 1, 1, 0.0);
-  }();
-  const BeltWaveMotion motion(wall, Frame::lab, PeriodicBeltField(5, 2, period));
-  CoarseGrainedStress stress({{0.0, 0.0}, {0.3 * ny * dy, 0.0}}, 4, period, width);
-  stress.sample(dem, motion);
-  // Only a lattice of equal spheres at rest: the contact part is the whole stress.
-  for (std::size_t b = 0; b < 4; ++b) {
-    const dem::Mat3 sigma = stress.mean(0, b);
-    EXPECT_NEAR(sigma(1, 1), fy / (dx * dz), 0.01 * fy / (dx * dz)) << b;
-    EXPECT_NEAR(sigma(2, 2), fz / (dx * dy), 0.01 * fz / (dx * dy)) << b;
-    EXPECT_NEAR(sigma(1, 2), 0.0, 1e-6 * fz / (dx * dy));
-    EXPECT_NEAR(stress.lateral_ratio(0, b), (fy * dy) / (fz * dz), 0.02 * fy / fz);
+  // harmonic survives by exp(-2 pi^2 w^2 / d^2), 0.1 % at w = 0.6 d.  The box holds one span, or
+  // two spans of half its length: each span, and their mean, must give the lattice's stress.
+  const double box = nx * dx, width = 0.006;
+  for (int spans : {1, 2}) {
+    const double span = box / spans;
+    const BeltWall wall = [&] {
+      fem::BeltSurface surface;
+      surface.n_along = 6;
+      surface.n_across = 2;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 2; ++j)
+          surface.positions.emplace_back(span * i / 5.0, j - 0.5, -1.0);
+      return BeltWall(surface, span, spans, 1, 0.0);
+    }();
+    const BeltWaveMotion motion(wall, Frame::lab, PeriodicBeltField(5, 2, span));
+    CoarseGrainedStress stress({{0.0, 0.0}, {0.3 * ny * dy, 0.0}}, 4, span, spans, width);
+    stress.sample(dem, motion);
+    // Only a lattice of equal spheres at rest: the contact part is the whole stress.
+    const double syy = fy / (dx * dz), szz = fz / (dx * dy);
+    for (std::size_t b = 0; b < 4; ++b)
+      for (int k = -1; k < spans; ++k) {
+        const dem::Mat3 sigma = k < 0 ? stress.mean(0, b) : stress.mean(0, b, k);
+        EXPECT_NEAR(sigma(1, 1), syy, 0.01 * syy) << spans << " spans, bin " << b << ", span " << k;
+        EXPECT_NEAR(sigma(2, 2), szz, 0.01 * szz) << spans << " spans, bin " << b << ", span " << k;
+        EXPECT_NEAR(sigma(1, 2), 0.0, 1e-6 * szz);
+        const double ratio = k < 0 ? stress.lateral_ratio(0, b) : stress.lateral_ratio(0, b, k);
+        EXPECT_NEAR(ratio, (fy * dy) / (fz * dz), 0.02 * fy / fz);
+      }
   }
 }
 

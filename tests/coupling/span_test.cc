@@ -210,6 +210,48 @@ TEST(Span, ContinuesFromItsRestartFile)
                   0.02 * sag);
 }
 
+// 7. Periodicity: the DEM box of one span forbids every disturbance longer than a span.  With
+//    three spans in the box (the FE solving one span under their mean load), any one span must
+//    match the one-span box: its profiles bin by bin (a chi-square over the bins against the
+//    99.9 % quantile), its flexure resistance and its sag.  The two runs have different packings.
+TEST(SpanPeriodicity, EachSpanOfThreeMatchesTheOneSpanBox)
+{
+  const SpanRun& one = span_run("one_span");
+  const SpanRun& three = span_run("three_spans", "--set span/spans=3");
+  for (const SpanRun* r : {&one, &three})
+    ASSERT_EQ(r->exit_code, 0);
+  const nlohmann::json &s1 = one.summary, &s3 = three.summary;
+  ASSERT_EQ(s3.at("span_profiles").size(), 3u);
+  const nlohmann::json& middle = s3.at("span_profiles").at(1);
+  const nlohmann::json& single = s1.at("span_profiles").at(0);
+  // chi-square with 10 degrees of freedom (the CI case's bins): 29.6 at 99.9 %.
+  constexpr double chi2_999_10 = 29.59;
+  const auto chi2 = [&](const char* profile, const char* error) {
+    const std::vector<double> a = single.at(profile).get<std::vector<double>>();
+    const std::vector<double> b = middle.at(profile).get<std::vector<double>>();
+    EXPECT_EQ(a.size(), 10u);
+    const double var = std::pow(number(s1, error), 2) + std::pow(number(s3, error), 2);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      sum += (a[k] - b[k]) * (a[k] - b[k]) / var;
+    return sum;
+  };
+  EXPECT_LT(chi2("wing_pressure_Pa", "span_profile_wing_pressure_standard_error_Pa"), chi2_999_10);
+  EXPECT_LT(chi2("lateral_ratio", "span_profile_lateral_ratio_standard_error"), chi2_999_10);
+  EXPECT_NEAR(number(s3, "flexure_resistance_N"), number(s1, "flexure_resistance_N"),
+              3 * std::hypot(number(s1, "flexure_resistance_standard_error_N"),
+                             number(s3, "flexure_resistance_standard_error_N")));
+  const auto sag_noise = [](const nlohmann::json& s) {
+    return s.at("history").back().at("displacement_noise").get<double>() *
+           s.at("midspan_sag_m").get<double>();
+  };
+  EXPECT_NEAR(number(s3, "midspan_sag_m"), number(s1, "midspan_sag_m"),
+              3 * std::hypot(sag_noise(s1), sag_noise(s3)));
+  // The box's weight is carried by the belt, span for span.
+  EXPECT_NEAR(number(s3, "belt_vertical_load_N"), number(s3, "material_weight_N"),
+              0.01 * number(s3, "material_weight_N"));
+}
+
 // 8. Bad input names its parameter and exits 2 before anything runs.
 TEST(Span, BadInputIsRefusedWithTheParameterNamed)
 {
