@@ -134,7 +134,7 @@ void RigCommand::simulate(const RunContext& context)
     std::cerr << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
               << " s, cycle " << sim.cycles_run() << "\n";
   }
-  const rig::FillReport& fill = sim.fill_report();
+  const trough::FillReport& fill = sim.fill_report();
   std::cerr << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
             << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
             << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
@@ -153,7 +153,7 @@ void RigCommand::simulate(const RunContext& context)
 RigCommand::Summary RigCommand::summarise() const
 {
   rig::RigSimulation& sim = *sim_;
-  const rig::FillReport& fill = sim.fill_report();
+  const trough::FillReport& fill = sim.fill_report();
   Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}, {}};
   const rig::RigResults& results = out.results;
   out.findings = rig::paper_findings(
@@ -221,7 +221,7 @@ RigCommand::Summary RigCommand::summarise() const
 
 void RigCommand::report(const Summary& summary) const
 {
-  const rig::FillReport& fill = sim_->fill_report();
+  const trough::FillReport& fill = sim_->fill_report();
   const rig::RigResults& results = summary.results;
   const analysis::ProfileSummary& open = results.profile.open_summary;
   const analysis::ProfileSummary& closed = results.profile.closed_summary;

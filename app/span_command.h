@@ -11,7 +11,7 @@
 #include "app/parameters/snapshot_parameters.h"
 #include "app/parameters/trough_parameters.h"
 #include "coupling/span_simulation.h"
-#include "rig/rig_fill.h"
+#include "trough/trough_fill.h"
 
 #include <memory>
 
@@ -42,7 +42,7 @@ private:
   BeltParameters belt_{};
   CouplingParameters coupling_{};
   DemParameters dem_{};
-  rig::FillSettings fill_{};
+  trough::FillSettings fill_{};
   int threads_ = 0;
 };
 

@@ -9,4 +9,4 @@ beltsim_plain_library(beltsim_coupling SOURCES
   periodic_belt_field.cc
   span_simulation.cc
 )
-target_link_libraries(beltsim_coupling PUBLIC beltsim_dem beltsim_fem beltsim_rig beltsim_trough)
+target_link_libraries(beltsim_coupling PUBLIC beltsim_dem beltsim_fem beltsim_trough beltsim_trough_fill)

@@ -2,7 +2,6 @@
 
 #include "coupling/root_mean_square.h"
 #include "dem/system/restart.h"
-#include "rig/rig_geometry.h"
 
 #include <chrono>
 #include <cmath>
@@ -121,12 +120,9 @@ long SpanSimulation::window_steps() const
 
 bool SpanSimulation::fill()
 {
-  rig::RigGeometry g;
-  g.trough = top_;
-  g.periodic = true;
   run_.set_stage("fill");
-  results_.fill = rig::fill_rig(dem_, g, sizes_, 0, s_.fill,
-                                [this](long steps) { return run_.advance(steps); });
+  results_.fill = trough::fill_trough(dem_, top_, sizes_, 0, s_.fill,
+                                      [this](long steps) { return run_.advance(steps); });
   return !run_.interrupted();
 }
 
@@ -441,7 +437,7 @@ void SpanSimulation::write_restart(std::ostream& stream)
   out.put<std::uint8_t>(iterating_ ? 1 : 0);
   out.put<std::int32_t>(next_iteration_);
   out.put<std::uint64_t>(removed_after_fill_);
-  const rig::FillReport& f = results_.fill;
+  const trough::FillReport& f = results_.fill;
   for (std::size_t n : {f.generated, f.removed_by_shaping, f.lost, f.particles})
     out.put<std::uint64_t>(n);
   for (double v : {f.mass, f.bulk_density, f.kinetic_energy, rigid_k_[0], rigid_k_[1],
@@ -476,7 +472,7 @@ void SpanSimulation::read_restart(std::istream& stream)
                              "(fill or speed ramp), which cannot be continued; rerun the case");
   next_iteration_ = in.get<std::int32_t>();
   removed_after_fill_ = in.get<std::uint64_t>();
-  rig::FillReport& f = results_.fill;
+  trough::FillReport& f = results_.fill;
   for (std::size_t* n : {&f.generated, &f.removed_by_shaping, &f.lost, &f.particles})
     *n = in.get<std::uint64_t>();
   for (double* v : {&f.mass, &f.bulk_density, &f.kinetic_energy, &rigid_k_[0], &rigid_k_[1],

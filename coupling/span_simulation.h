@@ -13,7 +13,7 @@
 #include "dem/system/dem_system.h"
 #include "dem/system/run_control.h"
 #include "fem/belt_span.h"
-#include "rig/rig_fill.h"
+#include "trough/trough_fill.h"
 
 #include <functional>
 #include <iosfwd>
@@ -47,7 +47,7 @@ struct SpanSettings
   fem::BeltSpanParameters belt; // belt.trough.length is the idler spacing a
   int spans = 1;                // idler spans in the periodic DEM box
   CouplingSettings coupling;
-  rig::FillSettings fill;
+  trough::FillSettings fill;
   double speed_ramp_time = 0.2; // the belt speed rises from 0 to v over this after the fill [s]
   WingBins bins;
   double stress_width = 0.005;   // coarse-graining kernel's standard deviation [m]
@@ -94,7 +94,7 @@ struct SpanResults
   int iterations = 0;
   std::vector<IterationRecord> history;
   SpanProfiles profiles;
-  rig::FillReport fill;            // fill.lost: spilled over the wing edges while filling
+  trough::FillReport fill;         // fill.lost: spilled over the wing edges while filling
   double material_weight = 0.0;    // m g of the particles on the belt [N]
   double belt_vertical_load = 0.0; // mean vertical force of the material on the belt [N]
   // Per idler span:

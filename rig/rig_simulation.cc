@@ -70,8 +70,8 @@ bool RigSimulation::fill()
   run_.set_stage("fill");
   const double start = run_.elapsed_seconds();
   bool finished = true;
-  fill_ = fill_rig(dem_, s_.geometry, sizes_, particle_material, s_.fill,
-                   [&](long steps) { return finished = run_.advance(steps); });
+  fill_ = trough::fill_trough(dem_, s_.geometry.trough, sizes_, particle_material, s_.fill,
+                              [&](long steps) { return finished = run_.advance(steps); });
   fill_seconds_ = run_.elapsed_seconds() - start;
   return finished;
 }

@@ -7,9 +7,9 @@
 #include "dem/sensors/pressure_pad.h"
 #include "dem/system/dem_system.h"
 #include "dem/system/run_control.h"
-#include "rig/rig_fill.h"
 #include "rig/rig_geometry.h"
 #include "rig/side_motion.h"
+#include "trough/trough_fill.h"
 
 #include <functional>
 #include <iosfwd>
@@ -57,7 +57,7 @@ struct MeasurementSettings
 struct RigSettings
 {
   RigGeometry geometry;
-  FillSettings fill;
+  trough::FillSettings fill;
   PadLayout pads;
   MeasurementSettings measurement;
 };
@@ -97,7 +97,7 @@ public:
   // Load profile [Pa] of a side; window 0 is the closed state, window 1 the open one.
   std::vector<double> profile_pressure(Panel s, std::size_t window) const;
 
-  const FillReport& fill_report() const { return fill_; }
+  const trough::FillReport& fill_report() const { return fill_; }
   const std::vector<RigPad>& pads() const { return pads_; }
   const dem::LoadProfile* profile(Panel s) const { return profiles_[wing_index(s)]; }
   // The cycle phase of the oscillation, with the discarded cycles.
@@ -120,7 +120,7 @@ private:
   std::unique_ptr<SideAngle> motion_;
   int trough_wall_ = -1;
   dem::RunControl run_;
-  FillReport fill_;
+  trough::FillReport fill_;
   std::vector<RigPad> pads_;
   std::array<const dem::LoadProfile*, 2> profiles_{};
   double t_start_ = 0.0;

@@ -26,11 +26,12 @@ void FillParameters::declare(dealii::ParameterHandler& prm)
   prm.leave_subsection();
 }
 
-rig::FillSettings FillParameters::parse(dealii::ParameterHandler& prm)
+trough::FillSettings FillParameters::parse(dealii::ParameterHandler& prm)
 {
-  rig::FillSettings fill;
+  trough::FillSettings fill;
   prm.enter_subsection("fill");
-  fill.method = prm.get("method") == "pour" ? rig::FillMethod::pour : rig::FillMethod::lattice;
+  fill.method =
+      prm.get("method") == "pour" ? trough::FillMethod::pour : trough::FillMethod::lattice;
   fill.pour_height = prm.get_double("pour height");
   fill.pour_fraction = prm.get_double("pour solid fraction");
   fill.overfill = prm.get_double("overfill");

@@ -1,4 +1,4 @@
-#include "rig/rig_fill.h"
+#include "trough/trough_fill.h"
 
 #include "dem/particles/lattice_insertion.h"
 #include "dem/particles/random_insertion.h"
@@ -8,10 +8,11 @@
 #include <random>
 #include <stdexcept>
 
-namespace beltsim::rig {
+namespace beltsim::trough {
 
-FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDistribution& sizes,
-                    int material, const FillSettings& s, const Stepper& advance)
+FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
+                       const dem::SizeDistribution& sizes, int material, const FillSettings& s,
+                       const Stepper& advance)
 {
   if (!(s.overfill >= 1.0) || !(s.settle_time >= 0.0) || !(s.resettle_time >= 0.0))
     throw std::invalid_argument("fill: overfill must be >= 1 and settling times >= 0");
@@ -19,50 +20,49 @@ FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDi
   const double dt = dem.settings().time_step;
   auto& p = dem.particles();
   const std::size_t removed_before = dem.removed_particles();
-  // What the rig holds now; an interrupted fill reports it too.
+  // What the trough holds now; an interrupted fill reports it too.
   const auto finish = [&] {
     report.lost = dem.removed_particles() - removed_before - report.removed_by_shaping;
     report.particles = p.n_owned();
     for (std::size_t i = 0; i < p.n_owned(); ++i)
       report.mass += p.mass[i];
-    report.bulk_density = report.mass / (g.trough.fill_area() * g.trough.length);
+    report.bulk_density = report.mass / (t.fill_area() * t.length);
     report.kinetic_energy = dem.kinetic_energy();
     return report;
   };
 
   // 1. Generate particles in the cross-section.
   std::mt19937_64 rng(s.seed);
-  const double y_top = g.trough.top_half_width();
+  const double y_top = t.top_half_width();
   std::vector<dem::InsertedParticle> generated;
   if (s.method == FillMethod::lattice) {
-    const double z_top = s.overfill * g.trough.fill_surface_height(0.0) + sizes.max_diameter();
+    const double z_top = s.overfill * t.fill_surface_height(0.0) + sizes.max_diameter();
     const auto inside = [&](const dem::Vec3& x, double r) {
-      return g.trough.inside(x.y(), x.z(), r) &&
-             x.z() <= s.overfill * g.trough.fill_surface_height(x.y()) + r;
+      return t.inside(x.y(), x.z(), r) && x.z() <= s.overfill * t.fill_surface_height(x.y()) + r;
     };
-    generated = dem::lattice_insertion({0.0, -y_top, 0.0}, {g.trough.length, y_top, z_top}, sizes,
+    generated = dem::lattice_insertion({0.0, -y_top, 0.0}, {t.length, y_top, z_top}, sizes,
                                        std::numeric_limits<std::size_t>::max(), rng, inside);
   } else {
     // Clear of the end walls; above the sides' tops the column keeps the trough's width.
     const auto inside = [&](const dem::Vec3& x, double r) {
-      return x.x() >= r && x.x() <= g.trough.length - r && x.z() <= s.pour_height - r &&
-             g.trough.inside(x.y(), x.z(), r);
+      return x.x() >= r && x.x() <= t.length - r && x.z() <= s.pour_height - r &&
+             t.inside(x.y(), x.z(), r);
     };
-    generated = dem::random_insertion({0.0, -y_top, 0.0}, {g.trough.length, y_top, s.pour_height},
-                                      sizes, s.pour_fraction, rng, inside);
+    generated = dem::random_insertion({0.0, -y_top, 0.0}, {t.length, y_top, s.pour_height}, sizes,
+                                      s.pour_fraction, rng, inside);
   }
   for (const auto& q : generated)
     dem.add_particle(q.x, q.radius, material);
   report.generated = p.n_owned();
 
-  // 2. Settle at β₀.
+  // 2. Settle (the rig: with its sides at β₀).
   if (!advance(std::lround(s.settle_time / dt)))
     return finish();
 
   // 3. Remove the particles whose centre lies above the target surface: they are moved far
   //    below the domain, so the DEM's own removal drops them with their contact history.
   for (std::size_t i = 0; i < p.n_owned(); ++i)
-    if (p.x[i].z() > g.trough.fill_surface_height(p.x[i].y())) {
+    if (p.x[i].z() > t.fill_surface_height(p.x[i].y())) {
       p.x[i].z() = dem.settings().domain_lower.z() - 1.0;
       ++report.removed_by_shaping;
     }
@@ -73,4 +73,4 @@ FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDi
   return finish();
 }
 
-} // namespace beltsim::rig
+} // namespace beltsim::trough

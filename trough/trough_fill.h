@@ -1,15 +1,16 @@
 #pragma once
-// Filling the rig as the paper did (Section 3): pour, settle with the sides at β₀, shape the
-// surface to the surcharge angle with the material edge L up each side, settle again.
+// Filling a trough with the DEM bulk solid as the paper filled its rig (Section 3): pour, settle,
+// shape the surface to the surcharge angle with the material edge L up each wing, settle again.
+// The rig and the coupled span both fill this way, so it lives with the trough, not in a scene.
 
 #include "dem/particles/size_distribution.h"
 #include "dem/system/dem_system.h"
-#include "rig/rig_geometry.h"
+#include "trough/trough_section.h"
 
 #include <cstdint>
 #include <functional>
 
-namespace beltsim::rig {
+namespace beltsim::trough {
 
 enum class FillMethod
 {
@@ -39,15 +40,17 @@ struct FillReport
   std::size_t lost = 0;               // left the domain while settling (spilled)
   std::size_t particles = 0;
   double mass = 0.0;           // [kg]
-  double bulk_density = 0.0;   // mass / (fill cross-section area × rig length) [kg/m³]
+  double bulk_density = 0.0;   // mass / (fill cross-section area × trough length) [kg/m³]
   double kinetic_energy = 0.0; // at the end of the second settling [J]
 };
 
 // Advances the DEM by a number of steps; returns false if the run was interrupted.
 using Stepper = std::function<bool(long steps)>;
 
-// Fills an empty rig.  `material` is the particles' material id.
-FillReport fill_rig(dem::DemSystem& dem, const RigGeometry& g, const dem::SizeDistribution& sizes,
-                    int material, const FillSettings& s, const Stepper& advance);
+// Fills the empty trough `t`, whose centre panel's surface is the DEM's z = 0 and which runs from
+// x = 0 to t.length.  `material` is the particles' material id.
+FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
+                       const dem::SizeDistribution& sizes, int material, const FillSettings& s,
+                       const Stepper& advance);
 
-} // namespace beltsim::rig
+} // namespace beltsim::trough
