@@ -1,6 +1,6 @@
 #include "app/shear_command.h"
 
-#include "app/input_error.h"
+#include "calibration/internal_friction.h"
 #include "output/atomic_file.h"
 #include "output/plot_script.h"
 
@@ -33,13 +33,8 @@ void ShearCommand::parse_parameters(dealii::ParameterHandler& prm)
   dem_.parse(prm);
   shear_.parse(prm);
   const auto sizes = dem::make_size_distribution(material_.size_distribution);
-  const double d_max = sizes->max_diameter();
   dem_.check_time_step(materials(), sizes->min_diameter());
-  const auto& t = shear_.test;
-  if (std::min({t.length, t.width, t.height}) < 5 * d_max)
-    throw InputError("shear/cell length, shear/cell width and shear/fill height must each be at "
-                     "least 5 particle diameters (" +
-                     std::to_string(5 * d_max) + " m)");
+  shear_.check_cell_size(sizes->max_diameter());
 }
 
 dem::MaterialTable ShearCommand::materials() const
@@ -56,18 +51,13 @@ nlohmann::json ShearCommand::run(const RunContext& context)
   std::ostringstream csv;
   csv << "normal_stress_target_Pa,displacement_m,shear_stress_Pa,normal_stress_Pa,"
          "sample_height_m\n";
-  double s_tau_sigma = 0.0, s_sigma2 = 0.0;
   std::size_t particles = 0;
-  for (const double stress : shear_.normal_stresses) {
-    calibration::PeriodicShearSettings test = shear_.test;
-    test.normal_stress = stress;
-    test.seed = dem_.seed;
-    const calibration::PeriodicShearResult r = calibration::run_periodic_shear(
-        test, dem_.settings, materials(), scene_ids, material_.size_distribution, &std::cerr);
+  calibration::PeriodicShearSettings test = shear_.test;
+  test.seed = dem_.seed;
+  const auto report = [&](const calibration::PeriodicShearResult& r) {
     particles = r.particles;
+    const double stress = shear_.normal_stresses[tests.size()];
     const double tau = r.friction_coefficient * r.normal_stress;
-    s_tau_sigma += tau * r.normal_stress;
-    s_sigma2 += r.normal_stress * r.normal_stress;
     std::cerr << "shear: " << stress << " Pa: tan phi = " << r.friction_coefficient << " +- "
               << r.friction_spread << ", inertial number " << r.inertial_number << " ("
               << r.particles << " particles, " << r.wall_seconds << " s)\n";
@@ -86,10 +76,12 @@ nlohmann::json ShearCommand::run(const RunContext& context)
                      {"inertial_number", r.inertial_number},
                      {"sample_height_m", r.trace.back().sample_height},
                      {"trace_displacement_shear_normal", trace}});
-  }
-  // Cohesionless Mohr-Coulomb line through the origin, least squares over the tests.
-  const double friction = s_tau_sigma / s_sigma2;
-  const double angle_deg = std::atan(friction) * degrees_per_radian;
+  };
+  const calibration::InternalFrictionResult fit = calibration::measure_internal_friction(
+      test, shear_.normal_stresses, dem_.settings, materials(), scene_ids,
+      material_.size_distribution, report, &std::cerr);
+  const double friction = fit.friction_coefficient;
+  const double angle_deg = fit.angle * degrees_per_radian;
   const double table_deg = material_.internal_friction_angle * degrees_per_radian;
   output::write_file_atomically(context.output_dir / "shear.csv", csv.str());
   nlohmann::json summary = {{"material", material_.name},

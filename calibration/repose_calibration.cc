@@ -1,6 +1,6 @@
 #include "calibration/repose_calibration.h"
 
-#include "calibration/heap_slope.h"
+#include "calibration/search_trial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,18 +25,9 @@ ReposeCalibrationResult calibrate_repose_angle(const ReposeTarget& target, doubl
                                         : 0.0;
   };
   const auto run = [&](double value) {
-    ReposeTrial trial{value, 0.0};
-    try {
-      trial.angle = measure(value);
-    } catch (const HeapTooFlat& e) {
-      trial.failed = true;
-      trial.note = e.what();
-    }
-    result.trials.push_back(trial);
-    // A failed trial replaces no measured one: its angle is only a lower bound.
-    if (result.trials.size() == 1 ||
-        (!trial.failed && (result.best.failed || miss(trial) < miss(result.best))))
-      result.best = trial;
+    const ReposeTrial trial = measured_or_failed(ReposeTrial{value, 0.0},
+                                                 [&](ReposeTrial& t) { t.angle = measure(value); });
+    record_trial(result.trials, result.best, trial, miss);
     return trial;
   };
 

@@ -3,7 +3,9 @@
 #include "app/case_parameters.h"
 #include "app/input_error.h"
 
+#include <algorithm>
 #include <deal.II/base/utilities.h>
+#include <string>
 
 namespace beltsim::app {
 
@@ -44,6 +46,14 @@ void ShearParameters::parse(dealii::ParameterHandler& prm)
   test.shear_distance = prm.get_double("shear distance");
   test.consolidation_time = prm.get_double("consolidation time");
   prm.leave_subsection();
+}
+
+void ShearParameters::check_cell_size(double max_diameter) const
+{
+  if (std::min({test.length, test.width, test.height}) < 5 * max_diameter)
+    throw InputError("shear/cell length, shear/cell width and shear/fill height must each be at "
+                     "least 5 particle diameters (" +
+                     std::to_string(5 * max_diameter) + " m)");
 }
 
 } // namespace beltsim::app

@@ -16,6 +16,8 @@ struct ShearParameters
 
   static void declare(dealii::ParameterHandler& prm);
   void parse(dealii::ParameterHandler& prm);
+  /// Throws InputError unless each dimension of the cell spans at least 5 particle diameters.
+  void check_cell_size(double max_diameter) const;
 };
 
 } // namespace beltsim::app

@@ -2,3 +2,5 @@ beltsim_test(heap_slope_test SOURCES heap_slope_test.cc LIBS beltsim_calibration
 beltsim_test(repose_calibration_test SOURCES repose_calibration_test.cc LIBS beltsim_calibration)
 beltsim_test(lifted_cylinder_test SOURCES lifted_cylinder_test.cc LIBS beltsim_calibration)
 beltsim_test(periodic_shear_test SOURCES periodic_shear_test.cc LIBS beltsim_calibration)
+beltsim_test(two_target_calibration_test SOURCES two_target_calibration_test.cc
+  LIBS beltsim_calibration)
