@@ -102,8 +102,8 @@ TEST(CalibrateCli, TwoTargetsOutOfReachAreReportedWithTheClosestTrial)
   EXPECT_NE(run.out.find("calibrate: trial " + std::to_string(trials.size()) + ":"),
             std::string::npos)
       << run.out;
-  // Measured on this scene: Table 1's 46 deg is out of reach (13-22 deg in 6 trials); the
-  // search says so, in one of its two words for it.
+  // Measured on this scene: Table 1's 46 deg is out of reach (-3 to 22 deg over 6 trials: the 1 cm
+  // travel of this cell is mostly its transient); the search says so, in one of its two ways.
   const std::string message = summary["message"].get<std::string>();
   EXPECT_TRUE(message.find("cannot both be reached") != std::string::npos ||
               message.find("no trial inside both target bands") != std::string::npos)
