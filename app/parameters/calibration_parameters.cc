@@ -35,8 +35,10 @@ void CalibrationParameters::declare(dealii::ParameterHandler& prm)
                    "internal friction).");
   declare_quantity(prm, "internal friction tolerance", "2", Double(0.1, 20), "deg",
                    "Half width of the band around material/internal friction angle that a trial "
-                   "must reach (targets = repose and internal friction); 2 deg is about twice "
-                   "the seed-to-seed spread of the 10 mm shear cell (docs/calibration.md).");
+                   "must reach (targets = repose and internal friction).  One packing of the "
+                   "shipped 10 mm cell scatters by 5 deg (standard deviation over seeds, "
+                   "docs/calibration.md), so a trial inside the band should be repeated over "
+                   "seeds before its angle is claimed.");
   declare_quantity(prm, "max trials", "6", dealii::Patterns::Integer(1, 50), "-",
                    "Tests at most (each: one lifted cylinder, and with the internal friction "
                    "target one shear cell per normal stress).");
