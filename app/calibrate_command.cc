@@ -7,11 +7,13 @@
 #include "output/atomic_file.h"
 #include "output/plot_script.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 namespace beltsim::app {
 namespace {
