@@ -332,9 +332,13 @@ nlohmann::json CalibrateCommand::run_two_target_search(const RunContext& context
         << deg(t.angles.friction_angle) << "," << (t.failed ? 1 : 0) << "\n";
   }
   header << "\n";
-  const auto destination = write_material_file(
-      context, header.str(),
-      {{friction_entries[0], result.best.value[0]}, {friction_entries[1], result.best.value[1]}});
+  // The chosen trial's measured internal friction goes with the material, so that the span and
+  // the theory can compare with the wedge at the DEM's own angle; a fit below zero is noise.
+  MaterialValues values{{friction_entries[0], result.best.value[0]},
+                        {friction_entries[1], result.best.value[1]}};
+  if (result.best.angles.friction_angle > 0.0)
+    values.emplace_back("dem internal friction angle", deg(result.best.angles.friction_angle));
+  const auto destination = write_material_file(context, header.str(), values);
   output::write_file_atomically(context.output_dir / "trials.csv", csv.str());
 
   nlohmann::json summary = {{"material", material_.name},

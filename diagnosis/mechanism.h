@@ -36,9 +36,9 @@ enum class MechanismKind
 };
 
 inline constexpr std::array<std::string_view, 12> mechanism_names = {
-    "rolling_resistance", "cohesion",     "end_wall_friction", "belt_friction",
-    "rig_compliance",     "size_spread",  "sensor_gain",       "sensor_nonlinearity",
-    "sensor_hysteresis",  "sensor_creep", "sensor_saturation", "sensor_noise"};
+    {"rolling_resistance", "cohesion", "end_wall_friction", "belt_friction", "rig_compliance",
+     "size_spread", "sensor_gain", "sensor_nonlinearity", "sensor_hysteresis", "sensor_creep",
+     "sensor_saturation", "sensor_noise"}};
 
 std::string_view mechanism_name(MechanismKind kind);
 // Throws std::invalid_argument naming the valid mechanisms.

@@ -12,7 +12,7 @@
 namespace beltsim::recordings {
 
 inline constexpr std::array<std::string_view, 6> rig_pad_names = {
-    "left bottom", "left top", "right bottom", "right top", "bottom", "top"};
+    {"left bottom", "left top", "right bottom", "right top", "bottom", "top"}};
 
 /// "left bottom" for "left bottom", "left_bottom" or "Left Bottom"; nullopt for
 /// anything that is not a rig pad.
