@@ -38,3 +38,14 @@ beltsim_plain_library(beltsim_dem SOURCES
   walls/wall_set.cc
 )
 target_link_libraries(beltsim_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# dem/mpi: the domain decomposition on MPI (dem/system/domain_decomposition.h), in a library of
+# its own so that beltsim_dem stays free of MPI.
+find_package(MPI REQUIRED COMPONENTS CXX)
+beltsim_plain_library(beltsim_dem_mpi SOURCES
+  mpi/halo_exchange.cc
+  mpi/neighbour_exchange.cc
+  mpi/particle_migration.cc
+  mpi/slab_decomposition.cc
+)
+target_link_libraries(beltsim_dem_mpi PUBLIC beltsim_dem MPI::MPI_CXX)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "dem/system/domain_decomposition.h"
+
 #include <cstddef>
 #include <iosfwd>
 
@@ -12,17 +14,23 @@ struct BoxBenchmarkSettings
 {
   long settle_steps = 60000;
   long timed_steps = 20000;
-  int threads = 0; // 0: all cores (omp_get_num_procs)
+  int threads = 0; // 0: all cores (omp_get_num_procs), per rank
+  // Empty: serial.  Otherwise the box is cut into slabs along x, one per rank.
+  MakeDecomposition make_decomposition;
 };
 
+// Over all ranks.
 struct BoxBenchmarkResult
 {
   std::size_t particles;
-  int threads;
+  int threads; // per rank
+  int ranks;
   long timed_steps;
-  double timed_seconds;
-  double particle_steps_per_s; // of the timed block, as LIGGGHTS's second "Loop time"
-  double kinetic_energy;       // at the end [J], to see that the box has settled
+  double timed_seconds;                  // of the slowest rank
+  double particle_steps_per_s;           // of the timed block, as LIGGGHTS's second "Loop time"
+  double kinetic_energy;                 // at the end [J], to see that the box has settled
+  double halo_fraction;                  // ghosts per owned particle at the end
+  double communication_seconds_per_step; // of the timed block, mean over the ranks
 };
 
 BoxBenchmarkResult run_box_benchmark(const BoxBenchmarkSettings& s,

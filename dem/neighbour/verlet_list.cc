@@ -46,9 +46,14 @@ std::vector<VerletList::Entry> VerletList::touching_entries(const ParticleStore&
 
 void VerletList::set_pending_history(std::vector<Entry> entries)
 {
+  return_history(std::move(entries));
+  pending_given_ = true;
+}
+
+void VerletList::return_history(std::vector<Entry> entries)
+{
   std::sort(entries.begin(), entries.end(), entry_less);
   pending_ = std::move(entries);
-  pending_given_ = true;
 }
 
 void VerletList::capture_history(const ParticleStore& p)
@@ -93,9 +98,9 @@ void VerletList::build(const ParticleStore& p, double skin)
               if (j <= i)
                 continue;
               if (j >= n_owned) {
-                // Keep one of the two periodic images (and never a particle's own image).
-                const std::int64_t owner_id = p.id[p.ghost_owner(j)];
-                if (!(p.id[i] < owner_id))
+                // Of the two images of a pair (periodic, or one on each rank) keep the one whose
+                // owned particle has the smaller id, and never a particle's own image.
+                if (!(p.id[i] < p.id[j]))
                   continue;
               }
               const double cut = p.radius[i] + p.radius[j] + skin;

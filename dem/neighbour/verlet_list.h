@@ -72,6 +72,15 @@ public:
   std::vector<Entry> touching_entries(const ParticleStore& p) const;
   // History to be matched by the next build() (replaces what the current list holds).
   void set_pending_history(std::vector<Entry> entries);
+  // Between capture_history() and build(): the captured history, taken out so that a domain
+  // decomposition can hand entries to other ranks, and put back (in any order).
+  std::vector<Entry> take_history()
+  {
+    std::vector<Entry> out;
+    out.swap(pending_);
+    return out;
+  }
+  void return_history(std::vector<Entry> entries);
 
 private:
   void apply_pending(const ParticleStore& p);

@@ -66,18 +66,29 @@ void ParticleStore::clear_ghosts()
 
 void ParticleStore::add_ghost(std::size_t owner, const Vec3& shift)
 {
-  id.push_back(id[owner]);
-  x.push_back(x[owner] + shift);
-  v.push_back(v[owner]);
-  omega.push_back(omega[owner]);
-  force.push_back(Vec3::Zero());
-  torque.push_back(Vec3::Zero());
-  radius.push_back(radius[owner]);
-  mass.push_back(mass[owner]);
-  inertia.push_back(inertia[owner]);
-  material.push_back(material[owner]);
+  if (remote_begin() != size())
+    throw std::logic_error("ParticleStore::add_ghost: local ghosts come before remote ones");
+  // Copies, as the fields grow while they are read.
+  add_remote_ghost(id[owner], x[owner] + shift, Vec3(v[owner]), Vec3(omega[owner]), radius[owner],
+                   mass[owner], inertia[owner], material[owner]);
   ghost_owner_.push_back(owner);
   ghost_shift_.push_back(shift);
+}
+
+void ParticleStore::add_remote_ghost(std::int64_t global_id, const Vec3& position,
+                                     const Vec3& velocity, const Vec3& spin, double r, double m,
+                                     double moment, int material_id)
+{
+  id.push_back(global_id);
+  x.push_back(position);
+  v.push_back(velocity);
+  omega.push_back(spin);
+  force.push_back(Vec3::Zero());
+  torque.push_back(Vec3::Zero());
+  radius.push_back(r);
+  mass.push_back(m);
+  inertia.push_back(moment);
+  material.push_back(material_id);
 }
 
 void ParticleStore::update_ghosts()

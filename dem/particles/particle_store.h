@@ -20,10 +20,10 @@ struct WallContactHistory
   Vec3 rolling = Vec3::Zero();
 };
 
-// Structure of arrays for spheres.  Owned particles occupy [0, n_owned()), ghost copies (periodic
-// images today, other ranks' particles under MPI domain decomposition later) follow them.  A ghost
-// carries the global id of its owner, so contact history keyed by ids survives a particle moving
-// between owned and ghost roles.
+// Structure of arrays for spheres.  Owned particles occupy [0, n_owned()), ghost copies follow
+// them: first the local ones (periodic images of owned particles), then the remote ones (other
+// ranks' particles under MPI domain decomposition).  A ghost carries the global id of its owner,
+// so contact history keyed by ids survives a particle moving between owned and ghost roles.
 class ParticleStore
 {
 public:
@@ -44,9 +44,13 @@ public:
   void clear_ghosts();
   // Appends a ghost copy of owned particle `owner`, displaced by `shift`.
   void add_ghost(std::size_t owner, const Vec3& shift);
-  // Copies position (plus shift), velocity and spin from the owners into the ghosts.
+  // Appends a ghost of a particle owned by another rank (dem/mpi/halo_exchange.h), whose state
+  // the halo exchange refreshes; remote ghosts come after all local ones.
+  void add_remote_ghost(std::int64_t global_id, const Vec3& position, const Vec3& velocity,
+                        const Vec3& spin, double radius, double mass, double inertia, int material);
+  // Copies position (plus shift), velocity and spin from the owners into the local ghosts.
   void update_ghosts();
-  // Adds ghost forces and torques to their owners (the reverse communication of a halo).
+  // Adds local ghost forces and torques to their owners (the reverse communication of a halo).
   void fold_ghost_forces();
 
   // Reorders the owned particles: new index k holds old particle order[k].  No ghosts allowed.
@@ -54,7 +58,10 @@ public:
   // Keeps the owned particles whose flag is true.  No ghosts allowed.
   void keep(const std::vector<char>& flag);
 
+  // Local index of a local ghost's owner.
   std::size_t ghost_owner(std::size_t ghost) const { return ghost_owner_[ghost - n_owned_]; }
+  // Index of the first remote ghost (size() if there is none).
+  std::size_t remote_begin() const { return n_owned_ + ghost_owner_.size(); }
 
   // Named per-particle fields.
   std::vector<std::int64_t> id;

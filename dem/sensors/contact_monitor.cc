@@ -21,16 +21,19 @@ void ContactMonitor::record(const SensorContext& c)
     kin += 0.5 * p.mass[i] * p.v[i].squaredNorm();
     rot += 0.5 * p.inertia[i] * p.omega[i].squaredNorm();
   }
-  const double n = static_cast<double>(p.n_owned());
+  double sums[5] = {kin, rot, static_cast<double>(c.pair_contacts),
+                    static_cast<double>(c.wall_contact_count), static_cast<double>(p.n_owned())};
+  c.sum_over_ranks(sums);
+  const double n = sums[4];
   const auto push = [&](TimeSeries& s, double v) {
     s.time.push_back(c.time);
     s.value.push_back(v);
   };
-  push(kinetic_, kin);
-  push(rotational_, rot);
-  push(pair_contacts_, static_cast<double>(c.pair_contacts));
-  push(wall_contacts_, static_cast<double>(c.wall_contact_count));
-  push(coordination_, n > 0 ? 2.0 * static_cast<double>(c.pair_contacts) / n : 0.0);
+  push(kinetic_, sums[0]);
+  push(rotational_, sums[1]);
+  push(pair_contacts_, sums[2]);
+  push(wall_contacts_, sums[3]);
+  push(coordination_, n > 0 ? 2.0 * sums[2] / n : 0.0);
 }
 
 void ContactMonitor::write_state(OutputArchive& out) const

@@ -41,6 +41,8 @@ void LoadProfile::record(const SensorContext& c)
     if (b >= 0 && b < s_.n_bins)
       bins[b] += r.normal_force;
   });
+  // Summed every step, as pressure() is read between steps.
+  c.sum_over_ranks(bins);
   for (std::size_t w : active) {
     for (int b = 0; b < s_.n_bins; ++b)
       force_time_[w][b] += bins[b] * c.dt;

@@ -2,6 +2,7 @@
 
 #include "dem/core/binary_archive.h"
 #include "dem/particles/particle_store.h"
+#include "dem/system/domain_decomposition.h"
 #include "dem/walls/wall_contact_list.h"
 #include "dem/walls/wall_set.h"
 
@@ -11,8 +12,8 @@
 namespace beltsim::dem {
 
 // What a sensor sees at the end of a step.  Sensors read the owned particles and the wall
-// contact records only; under MPI each rank would accumulate locally and the time series be
-// reduced over ranks at sampling time.
+// contact records only; under a domain decomposition each rank accumulates its own and the
+// sensor sums over the ranks (sum_over_ranks, collective) what it is about to store.
 struct SensorContext
 {
   double time;
@@ -23,6 +24,15 @@ struct SensorContext
   std::size_t pair_contacts;
   std::size_t wall_contact_count;
   double contact_power; // DemSystem::contact_power() [W]
+  // The counts and the power above are this rank's.  Null when serial.
+  const DomainDecomposition* decomposition = nullptr;
+
+  // Sums over the ranks in place; every rank must call it at the same step.
+  void sum_over_ranks(std::span<double> values) const
+  {
+    if (decomposition)
+      decomposition->sum(values);
+  }
 };
 
 struct TimeSeries

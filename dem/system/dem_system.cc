@@ -21,6 +21,8 @@ std::int64_t DemSystem::add_particle(const Vec3& x, double radius, int material)
 {
   if (material < 0 || material >= materials_.size())
     throw std::out_of_range("DemSystem::add_particle: unknown material");
+  if (distributed() && !domain_->owns(x))
+    return next_id_++; // another rank's
   begin_particle_edit();
   p_.add(next_id_, x, radius, materials_.material(material).density, material);
   return next_id_++;
@@ -31,6 +33,18 @@ void DemSystem::remove_particles(const std::vector<char>& keep)
   if (keep.size() != p_.n_owned())
     throw std::invalid_argument("DemSystem::remove_particles: one flag per owned particle");
   begin_particle_edit();
+  p_.keep(keep);
+}
+
+void DemSystem::set_decomposition(std::unique_ptr<DomainDecomposition> d)
+{
+  begin_particle_edit();
+  domain_ = std::move(d);
+  if (!distributed())
+    return;
+  std::vector<char> keep(p_.n_owned());
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    keep[i] = domain_->owns(p_.x[i]);
   p_.keep(keep);
 }
 
@@ -120,20 +134,61 @@ void DemSystem::update_neighbours()
 {
   const double particle_move = list_.max_displacement(p_);
   // A pair can close the skin from both sides, a particle and a wall likewise.
-  if (rebuild_requested_ || !walls_.candidates_current() || 2.0 * particle_move > s_.skin ||
-      particle_move + walls_.max_displacement() > s_.skin)
+  bool rebuild = rebuild_requested_ || !walls_.candidates_current() ||
+                 2.0 * particle_move > s_.skin ||
+                 particle_move + walls_.max_displacement() > s_.skin;
+  if (distributed()) {
+    // All ranks rebuild together (the maximum of this flag over the ranks is the criterion on
+    // the largest displacement of all), or a halo would list particles that have moved on.
+    double any = rebuild ? 1.0 : 0.0;
+    domain_->max({&any, 1});
+    rebuild = any > 0.0;
+  }
+  if (rebuild) {
     rebuild_neighbours();
-  else
-    p_.update_ghosts();
+    return;
+  }
+  p_.update_ghosts();
+  if (distributed())
+    domain_->update_halo(p_);
 }
 
 void DemSystem::rebuild_neighbours()
 {
   list_.capture_history(p_);
   p_.clear_ghosts();
+  wrap_and_remove_lost();
+  if (distributed()) {
+    std::vector<VerletList::Entry> history = list_.take_history();
+    domain_->migrate(p_, history);
+    list_.return_history(std::move(history));
+  }
 
-  // Wrap along the periodic axis and remove particles that left the domain.
-  const double lo = s_.domain_lower.x(), hi = s_.domain_upper.x(), period = hi - lo;
+  if (s_.sort_interval > 0 && (steps_since_sort_ < 0 || steps_since_sort_ >= s_.sort_interval)) {
+    // Cell order: particles that interact sit close in memory.
+    LinkedCells cells;
+    cells.build(p_.x, p_.n_owned(), std::max(2.0 * largest_radius() + s_.skin, 1e-12));
+    p_.permute(cells.members());
+    steps_since_sort_ = 0;
+  }
+
+  if (distributed()) {
+    double r_max = largest_radius();
+    domain_->max({&r_max, 1});
+    domain_->build_halo(p_, 2.0 * r_max + s_.skin);
+  } else if (s_.periodic_x) {
+    add_periodic_images();
+  }
+
+  list_.build(p_, s_.skin);
+  walls_.rebuild_candidates(p_, list_.cells(), s_.skin);
+  rebuild_requested_ = false;
+  ++rebuilds_;
+}
+
+void DemSystem::wrap_and_remove_lost()
+{
+  const double lo = s_.domain_lower.x(), period = s_.domain_upper.x() - lo;
   std::vector<char> keep(p_.n_owned(), 1);
   std::size_t lost = 0;
   for (std::size_t i = 0; i < p_.n_owned(); ++i) {
@@ -151,38 +206,29 @@ void DemSystem::rebuild_neighbours()
     p_.keep(keep);
     removed_ += lost;
   }
+}
 
-  if (s_.sort_interval > 0 && (steps_since_sort_ < 0 || steps_since_sort_ >= s_.sort_interval)) {
-    // Cell order: particles that interact sit close in memory.
-    double r_max = 0.0;
-    for (double r : p_.radius)
-      r_max = std::max(r_max, r);
-    LinkedCells cells;
-    cells.build(p_.x, p_.n_owned(), std::max(2.0 * r_max + s_.skin, 1e-12));
-    p_.permute(cells.members());
-    steps_since_sort_ = 0;
+void DemSystem::add_periodic_images()
+{
+  const double lo = s_.domain_lower.x(), hi = s_.domain_upper.x(), period = hi - lo;
+  const double margin = 2.0 * largest_radius() + s_.skin;
+  if (period < 2.0 * margin)
+    throw std::runtime_error("periodic length must exceed twice the neighbour cutoff");
+  const std::size_t n = p_.n_owned();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.x[i].x() < lo + margin)
+      p_.add_ghost(i, Vec3(period, 0.0, 0.0));
+    if (p_.x[i].x() >= hi - margin)
+      p_.add_ghost(i, Vec3(-period, 0.0, 0.0));
   }
+}
 
-  if (s_.periodic_x) {
-    double r_max = 0.0;
-    for (double r : p_.radius)
-      r_max = std::max(r_max, r);
-    const double margin = 2.0 * r_max + s_.skin;
-    if (period < 2.0 * margin)
-      throw std::runtime_error("periodic length must exceed twice the neighbour cutoff");
-    const std::size_t n = p_.n_owned();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p_.x[i].x() < lo + margin)
-        p_.add_ghost(i, Vec3(period, 0.0, 0.0));
-      if (p_.x[i].x() >= hi - margin)
-        p_.add_ghost(i, Vec3(-period, 0.0, 0.0));
-    }
-  }
-
-  list_.build(p_, s_.skin);
-  walls_.rebuild_candidates(p_, list_.cells(), s_.skin);
-  rebuild_requested_ = false;
-  ++rebuilds_;
+double DemSystem::largest_radius() const
+{
+  double r_max = 0.0;
+  for (double r : p_.radius)
+    r_max = std::max(r_max, r);
+  return r_max;
 }
 
 void DemSystem::compute_contact_forces()
@@ -192,6 +238,8 @@ void DemSystem::compute_contact_forces()
   pair_contacts_ = pairs.touching;
   contact_power_ = pairs.power;
   p_.fold_ghost_forces();
+  if (distributed())
+    domain_->fold_halo_forces(p_);
 }
 
 void DemSystem::apply_wall_forces()
@@ -211,8 +259,12 @@ void DemSystem::apply_wall_forces()
       loads_[r.wall]->add(walls_.mesh(r.wall), r.triangle, r.bary, -r.force);
   });
   for (auto& l : loads_)
-    if (l)
+    if (l) {
+      const double published = l->averaged_window_end();
       l->end_step(time_, s_.time_step);
+      if (distributed() && l->averaged_window_end() != published)
+        l->sum_averages(*domain_);
+    }
 }
 
 void DemSystem::apply_body_forces()
@@ -232,9 +284,15 @@ void DemSystem::record_sensors()
 {
   if (sensors_.empty())
     return;
-  const SensorContext c{
-      time_,         s_.time_step, p_, walls_, wall_contacts_, pair_contacts_, wall_contact_count_,
-      contact_power_};
+  const SensorContext c{time_,
+                        s_.time_step,
+                        p_,
+                        walls_,
+                        wall_contacts_,
+                        pair_contacts_,
+                        wall_contact_count_,
+                        contact_power_,
+                        distributed() ? domain_.get() : nullptr};
   for (auto& s : sensors_)
     s->record(c);
 }
@@ -244,7 +302,7 @@ double DemSystem::kinetic_energy() const
   double e = 0.0;
   for (std::size_t i = 0; i < p_.n_owned(); ++i)
     e += 0.5 * p_.mass[i] * p_.v[i].squaredNorm() + 0.5 * p_.inertia[i] * p_.omega[i].squaredNorm();
-  return e;
+  return sum_over_ranks(e);
 }
 
 double DemSystem::elastic_energy() const
@@ -254,7 +312,25 @@ double DemSystem::elastic_energy() const
     e += model_->elastic_energy(coefficients_(p_.material[r.particle], walls_.material(r.wall)),
                                 r.overlap, p_.radius[r.particle]);
   });
-  return e;
+  return sum_over_ranks(e);
+}
+
+double DemSystem::sum_over_ranks(double local) const
+{
+  if (distributed())
+    domain_->sum({&local, 1});
+  return local;
+}
+
+DemSystem::Totals DemSystem::totals_over_ranks() const
+{
+  double n[5] = {static_cast<double>(p_.n_owned()), static_cast<double>(p_.n_ghosts()),
+                 static_cast<double>(pair_contacts_), static_cast<double>(wall_contact_count_),
+                 static_cast<double>(removed_)};
+  if (distributed())
+    domain_->sum(n);
+  const auto count = [](double v) { return static_cast<std::size_t>(v); };
+  return {count(n[0]), count(n[1]), count(n[2]), count(n[3]), count(n[4])};
 }
 
 } // namespace beltsim::dem

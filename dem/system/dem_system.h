@@ -5,6 +5,7 @@
 #include "dem/sensors/sensor.h"
 #include "dem/system/coefficient_table.h"
 #include "dem/system/dem_settings.h"
+#include "dem/system/domain_decomposition.h"
 #include "dem/system/force_buffers.h"
 #include "dem/system/particle_contacts.h"
 #include "dem/system/time_step_check.h"
@@ -28,8 +29,15 @@ class DemSystem
 public:
   DemSystem(const DemSettings& settings, const MaterialTable& materials);
 
-  // Adds an owned particle at rest (density from its material); returns its global id.
+  // Adds an owned particle at rest (density from its material); returns its global id.  Under a
+  // decomposition every rank adds the same particles and keeps those in its part of the domain.
   std::int64_t add_particle(const Vec3& x, double radius, int material);
+  // Splits the particles over processes from now on; each rank keeps the particles it owns.
+  // Serial without one, and with one of a single rank.
+  void set_decomposition(std::unique_ptr<DomainDecomposition> d);
+  const DomainDecomposition* decomposition() const { return domain_.get(); }
+  // True when the particles are spread over more than one rank.
+  bool distributed() const { return domain_ && domain_->ranks() > 1; }
   // Removes the owned particles whose flag is false (e.g. those above a target fill surface),
   // keeping the contact history of the others.  Not counted as lost.
   void remove_particles(const std::vector<char>& keep);
@@ -61,6 +69,7 @@ public:
   const DemSettings& settings() const { return s_; }
   // Gravity may change during a run, e.g. to tilt a scene after settling.
   void set_gravity(const Vec3& g) { s_.gravity = g; }
+  // Counts of this rank (sensors and totals_over_ranks() reduce them).
   std::size_t removed_particles() const { return removed_; }
   std::size_t pair_contacts() const { return pair_contacts_; }
   std::size_t wall_contact_count() const { return wall_contact_count_; }
@@ -77,9 +86,16 @@ public:
   void keep_pair_forces(bool on) { contact_work_.keep_pair_forces = on; }
   const std::vector<Vec3>& pair_forces() const { return contact_work_.pair_force; }
   const VerletList& neighbours() const { return list_; }
+  // Translational and rotational, of all particles (collective under a decomposition).
   double kinetic_energy() const;
-  // Elastic energy stored in all particle and wall contacts.
+  // Elastic energy stored in all particle and wall contacts (collective likewise).
   double elastic_energy() const;
+  // Sums over the ranks of one step's counts (collective under a decomposition).
+  struct Totals
+  {
+    std::size_t particles, ghosts, pair_contacts, wall_contacts, removed;
+  };
+  Totals totals_over_ranks() const;
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
 
   // Restart support (see restart.h): a full rebuild before the next step, and the pieces of
@@ -104,6 +120,12 @@ private:
   void apply_body_forces();
   void integrate();
   void record_sensors();
+  // Wraps the owned particles along a periodic x and removes those that left the domain.
+  void wrap_and_remove_lost();
+  void add_periodic_images();
+  double largest_radius() const;
+  // The sum over the ranks of a rank's value (the value itself when serial).
+  double sum_over_ranks(double local) const;
   ContactLaw law() const { return {*model_, rolling_.get(), coefficients_}; }
 
   DemSettings s_;
@@ -115,6 +137,7 @@ private:
   WallSet walls_;
   std::vector<std::unique_ptr<WallLoads>> loads_; // by wall id, null for walls without loads
   std::vector<std::unique_ptr<Sensor>> sensors_;
+  std::unique_ptr<DomainDecomposition> domain_;
   VerletList list_;
   ParticleContactWorkspace contact_work_;
   WallContactList wall_contacts_;

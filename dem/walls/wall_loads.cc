@@ -51,6 +51,12 @@ void WallLoads::publish()
   avg_end_ = now_;
 }
 
+void WallLoads::sum_averages(const DomainDecomposition& d)
+{
+  d.sum({avg_tri_.data()->data(), 3 * avg_tri_.size()});
+  d.sum({avg_vert_.data()->data(), 3 * avg_vert_.size()});
+}
+
 void WallLoads::reset_average()
 {
   std::fill(sum_tri_.begin(), sum_tri_.end(), Vec3::Zero());

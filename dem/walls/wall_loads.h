@@ -1,6 +1,7 @@
 #pragma once
 
 #include "dem/core/vec3.h"
+#include "dem/system/domain_decomposition.h"
 #include "dem/walls/triangle_mesh.h"
 
 #include <vector>
@@ -31,6 +32,9 @@ public:
   const std::vector<Vec3>& averaged_vertex_forces() const { return avg_vert_; }
   double averaged_window_end() const { return avg_end_; }
   void reset_average();
+  // Under a domain decomposition: sums the averages just published over the ranks (collective).
+  // The single-step loads stay this rank's.
+  void sum_averages(const DomainDecomposition& d);
 
 private:
   void publish();

@@ -13,21 +13,8 @@ const double r = 2.5e-3;
 // A cohesive doublet spinning about its centre while drifting along x.
 DemSystem doublet(bool periodic)
 {
-  DemSettings s = test::quiet_settings(5e-6);
-  if (periodic) {
-    s.periodic_x = true;
-    s.domain_lower = Vec3(0, -1, -1);
-    s.domain_upper = Vec3(0.03, 1, 1);
-  }
-  PairProperties pair = test::pair_properties(0.5, 0.5);
-  pair.cohesion_energy_density = 6e5;
-  DemSystem dem(s, test::single_material(pair));
-  const double overlap = 1e-5;
-  dem.add_particle(Vec3(0.025, 0, 0), r, 0);
-  dem.add_particle(Vec3(0.025, 2 * r - overlap, 0), r, 0);
-  dem.particles().v[0] = Vec3(0.5, 0, 0.01);
-  dem.particles().v[1] = Vec3(0.5, 0, -0.01);
-  return dem;
+  return test::cohesive_doublet(periodic ? 0.03 : 0.0, Vec3(0.025, 0, 0), Vec3::UnitY(),
+                                Vec3(0.5, 0, 0), Vec3(0, 0, 0.01));
 }
 
 } // namespace

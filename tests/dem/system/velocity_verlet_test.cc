@@ -31,13 +31,7 @@ TEST(VelocityVerlet, DensePackingConservesEnergyWithoutDampingOrFriction)
   const double r = 2.5e-3, a = 0.99 * 2 * r;
   const int n = 4;
   const double box = n * a;
-  for (int d = 0; d < 3; ++d) {
-    Vec3 lo_n = Vec3::Zero(), hi_n = Vec3::Zero();
-    lo_n[d] = 1.0;
-    hi_n[d] = -1.0;
-    dem.walls().add_plane({Vec3::Zero(), lo_n, 0, Vec3::Zero()});
-    dem.walls().add_plane({Vec3::Constant(box), hi_n, 0, Vec3::Zero()});
-  }
+  test::add_box_planes(dem, Vec3::Zero(), Vec3::Constant(box));
   std::mt19937_64 rng(7);
   std::normal_distribution<double> speed(0.0, 0.05);
   for (int i = 0; i < n; ++i)

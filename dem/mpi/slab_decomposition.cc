@@ -1,0 +1,127 @@
+#include "dem/mpi/slab_decomposition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace beltsim::dem::mpi {
+
+namespace {
+
+int comm_rank(MPI_Comm comm)
+{
+  int r = 0;
+  MPI_Comm_rank(comm, &r);
+  return r;
+}
+
+int comm_size(MPI_Comm comm)
+{
+  int n = 1;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
+int lower_neighbour(MPI_Comm comm, bool periodic)
+{
+  const int r = comm_rank(comm), n = comm_size(comm);
+  return r > 0 ? r - 1 : periodic && n > 1 ? n - 1 : MPI_PROC_NULL;
+}
+
+int upper_neighbour(MPI_Comm comm, bool periodic)
+{
+  const int r = comm_rank(comm), n = comm_size(comm);
+  return r + 1 < n ? r + 1 : periodic && n > 1 ? 0 : MPI_PROC_NULL;
+}
+
+} // namespace
+
+SlabDecomposition::SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic)
+    : rank_(comm_rank(comm)), ranks_(comm_size(comm)), periodic_(periodic),
+      exchange_(comm, lower_neighbour(comm, periodic), upper_neighbour(comm, periodic))
+{
+  if (!(x_upper > x_lower))
+    throw std::invalid_argument("SlabDecomposition: x_upper must exceed x_lower");
+  for (int r = 0; r <= ranks_; ++r)
+    bounds_.push_back(x_lower + (x_upper - x_lower) * r / ranks_);
+  bounds_.back() = x_upper;
+}
+
+int SlabDecomposition::owner(double x) const
+{
+  if (periodic_) {
+    const double lo = bounds_.front(), period = bounds_.back() - lo;
+    x -= period * std::floor((x - lo) / period);
+  }
+  const auto face = std::upper_bound(bounds_.begin(), bounds_.end(), x);
+  const int r = static_cast<int>(face - bounds_.begin()) - 1;
+  return std::clamp(r, 0, ranks_ - 1);
+}
+
+Side SlabDecomposition::side_towards(int to) const
+{
+  if (periodic_)
+    return (to - rank_ + ranks_) % ranks_ <= ranks_ / 2 ? upper : lower;
+  return to > rank_ ? upper : lower;
+}
+
+void SlabDecomposition::max(std::span<double> values) const
+{
+  exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_MAX);
+}
+
+void SlabDecomposition::sum(std::span<double> values) const
+{
+  exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_SUM);
+}
+
+void SlabDecomposition::migrate(ParticleStore& p, std::vector<VerletList::Entry>& pair_history)
+{
+  const auto destination = [&](const Vec3& x) {
+    const int o = owner(x.x());
+    return o == rank_ ? -1 : static_cast<int>(side_towards(o));
+  };
+  // Between rebuilds a particle moves less than half the skin, so one hop suffices; particles
+  // placed anywhere (a scene editing positions) take more, at most half the ranks.
+  for (int hop = 0; hop <= ranks_; ++hop) {
+    double misplaced = 0.0;
+    for (std::size_t i = 0; i < p.n_owned(); ++i)
+      misplaced += destination(p.x[i]) >= 0 ? 1.0 : 0.0;
+    sum({&misplaced, 1});
+    if (misplaced == 0.0)
+      return;
+    migration_.hop(p, pair_history, destination, exchange_);
+  }
+  throw std::logic_error("SlabDecomposition::migrate: particles did not reach their slabs");
+}
+
+void SlabDecomposition::build_halo(ParticleStore& p, double halo)
+{
+  // Ghosts come from the adjacent slabs only, so a slab must be at least a halo wide.
+  const double width = (bounds_.back() - bounds_.front()) / ranks_;
+  if (width < halo)
+    throw std::runtime_error(
+        "domain decomposition: a slab of " + std::to_string(width) + " m on " +
+        std::to_string(ranks_) + " ranks is narrower than the halo of " + std::to_string(halo) +
+        " m (largest contact range + skin); use at most " +
+        std::to_string(static_cast<int>((bounds_.back() - bounds_.front()) / halo)) + " ranks");
+  const double period = bounds_.back() - bounds_.front();
+  // Images sent down from rank 0 wrap to the top of the domain, those sent up from the last
+  // rank to the bottom.
+  const std::array<double, 2> shift{periodic_ && rank_ == 0 ? period : 0.0,
+                                    periodic_ && rank_ == ranks_ - 1 ? -period : 0.0};
+  halo_.build(p, slab_lower(), slab_upper(), halo, shift, exchange_);
+}
+
+void SlabDecomposition::update_halo(ParticleStore& p)
+{
+  halo_.update(p, exchange_);
+}
+
+void SlabDecomposition::fold_halo_forces(ParticleStore& p)
+{
+  halo_.fold(p, exchange_);
+}
+
+} // namespace beltsim::dem::mpi

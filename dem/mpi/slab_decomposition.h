@@ -1,0 +1,52 @@
+#pragma once
+
+#include "dem/mpi/halo_exchange.h"
+#include "dem/mpi/neighbour_exchange.h"
+#include "dem/mpi/particle_migration.h"
+#include "dem/system/domain_decomposition.h"
+
+#include <mpi.h>
+#include <vector>
+
+namespace beltsim::dem::mpi {
+
+// The DEM's domain decomposition on MPI: [x_lower, x_upper) cut into equal slabs along the
+// conveyor axis, one per rank of `comm`, rank r holding [x_r, x_r+1).  Particles below the first
+// or above the last slab belong to the first or last rank; with periodic set, the last rank's
+// upper neighbour is rank 0 and the halo between them carries the periodic images.  Walls are
+// not split: every rank holds all of them.
+class SlabDecomposition final : public DomainDecomposition
+{
+public:
+  SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic);
+
+  int rank() const override { return rank_; }
+  int ranks() const override { return ranks_; }
+  bool owns(const Vec3& x) const override { return owner(x.x()) == rank_; }
+  void max(std::span<double> values) const override;
+  void sum(std::span<double> values) const override;
+  void migrate(ParticleStore& p, std::vector<VerletList::Entry>& pair_history) override;
+  void build_halo(ParticleStore& p, double halo) override;
+  void update_halo(ParticleStore& p) override;
+  void fold_halo_forces(ParticleStore& p) override;
+
+  double slab_lower() const { return bounds_[rank_]; }
+  double slab_upper() const { return bounds_[rank_ + 1]; }
+  // In MPI: exchanges and reductions.
+  double communication_seconds() const override { return exchange_.seconds(); }
+
+private:
+  int owner(double x) const;
+  // The side towards rank `to` (the shorter way round when periodic).
+  Side side_towards(int to) const;
+
+  int rank_ = 0, ranks_ = 1;
+  bool periodic_;
+  std::vector<double> bounds_; // ranks_ + 1 slab faces
+  // Reductions are logically const; the exchange books their time.
+  mutable NeighbourExchange exchange_;
+  ParticleMigration migration_;
+  HaloExchange halo_;
+};
+
+} // namespace beltsim::dem::mpi
