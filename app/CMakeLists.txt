@@ -27,7 +27,7 @@ add_library(beltsim_app STATIC
   span_command.cc
   synth_command.cc
   theory_command.cc)
-target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_rig beltsim_calibration beltsim_coupling beltsim_diagnosis beltsim_recordings beltsim_output nlohmann_json::nlohmann_json)
+target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_dem_mpi beltsim_rig beltsim_calibration beltsim_coupling beltsim_diagnosis beltsim_recordings beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 
 add_executable(beltsim main.cc)

@@ -3,6 +3,7 @@
 #include "app/case_parameters.h"
 #include "app/input_error.h"
 #include "app/parameters/dem_parameters.h"
+#include "dem/mpi/slab_decomposition.h"
 #include "output/atomic_file.h"
 
 #include <cstdio>
@@ -33,20 +34,34 @@ void BenchCommand::parse_parameters(dealii::ParameterHandler& prm)
 
 nlohmann::json BenchCommand::run(const RunContext& context)
 {
-  const dem::BoxBenchmarkResult r = dem::run_box_benchmark(settings_, &std::cerr);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "bench box: %zu particles, %d threads, %ld steps in %.2f s: %.3e "
-                "particle-steps/s\n",
-                r.particles, r.threads, r.timed_steps, r.timed_seconds, r.particle_steps_per_s);
-  std::cout << line;
+  dem::BoxBenchmarkSettings settings = settings_;
+  if (context.ranks > 1)
+    settings.make_decomposition = [](double x_lower, double x_upper, bool periodic) {
+      return std::make_unique<dem::mpi::SlabDecomposition>(MPI_COMM_WORLD, x_lower, x_upper,
+                                                           periodic);
+    };
+  const bool report = context.rank == 0;
+  const dem::BoxBenchmarkResult r = dem::run_box_benchmark(settings, report ? &std::cerr : nullptr);
   nlohmann::json summary = {{"case", "box"},
                             {"particles", r.particles},
                             {"threads", r.threads},
+                            {"ranks", r.ranks},
                             {"timed_steps", r.timed_steps},
                             {"timed_seconds", r.timed_seconds},
                             {"particle_steps_per_s", r.particle_steps_per_s},
-                            {"kinetic_energy_J", r.kinetic_energy}};
+                            {"kinetic_energy_J", r.kinetic_energy},
+                            {"halo_fraction", r.halo_fraction},
+                            {"communication_seconds_per_step", r.communication_seconds_per_step}};
+  if (!report)
+    return summary;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "bench box: %zu particles, %d ranks x %d threads, %ld steps in %.2f s: %.3e "
+                "particle-steps/s (halo %.1f%%, communication %.1f us/step)\n",
+                r.particles, r.ranks, r.threads, r.timed_steps, r.timed_seconds,
+                r.particle_steps_per_s, 100.0 * r.halo_fraction,
+                1e6 * r.communication_seconds_per_step);
+  std::cout << line;
   output::write_file_atomically(context.output_dir / "bench.json", summary.dump(2) + "\n");
   return summary;
 }

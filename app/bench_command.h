@@ -19,6 +19,7 @@ public:
   void declare_parameters(dealii::ParameterHandler& prm) const override;
   void parse_parameters(dealii::ParameterHandler& prm) override;
   nlohmann::json run(const RunContext& context) override;
+  bool runs_on_ranks() const override { return true; }
 
 private:
   dem::BoxBenchmarkSettings settings_{};

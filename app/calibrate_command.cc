@@ -166,6 +166,7 @@ nlohmann::json CalibrateCommand::run(const RunContext& context)
                             {"trials", trials},
                             {"particles", particles},
                             {"threads", threads},
+                            {"ranks", context.ranks},
                             {"material_file", destination.string()}};
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
   const auto png = context.output_dir / "calibration.png";

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <ctime>
 #include <iostream>
+#include <mpi.h>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -107,6 +108,17 @@ std::filesystem::path make_output_dir(const Arguments& args)
   return dir;
 }
 
+// Rank 0 makes the output directory and tells the other ranks its name.
+std::filesystem::path shared_output_dir(const Arguments& args, int rank)
+{
+  std::string dir = rank == 0 ? make_output_dir(args).string() : std::string();
+  long length = static_cast<long>(dir.size());
+  MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  dir.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(dir.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return dir;
+}
+
 void print_general_help(const std::vector<std::unique_ptr<Command>>& commands)
 {
   std::cout << usage << "\ncommands:\n";
@@ -173,13 +185,21 @@ int run(const std::vector<std::string>& argv)
     return exit_success;
   }
 
-  // Only now, with the input known good, is anything written.
-  const RunContext context{make_output_dir(args)};
-  output::write_file_atomically(context.output_dir / "parameters.prm", parameters.as_prm());
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks > 1 && !command->runs_on_ranks())
+    throw InputError("beltsim " + command->name() + " runs on one MPI rank, not " +
+                     std::to_string(ranks) + " (on ranks: beltsim bench)");
+
+  // Only now, with the input known good, is anything written, by rank 0 alone.
+  const RunContext context{shared_output_dir(args, rank), rank, ranks};
+  if (rank == 0)
+    output::write_file_atomically(context.output_dir / "parameters.prm", parameters.as_prm());
   nlohmann::json summary = command->run(context);
   summary["command"] = command->name();
   summary["output_dir"] = context.output_dir.string();
-  if (args.json)
+  if (args.json && rank == 0)
     std::cout << summary.dump() << std::endl;
   // An interrupted run has written what it measured, but scripts must not take it as complete;
   // nor a run that did not reach its answer (a coupled span that did not converge).

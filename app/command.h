@@ -17,6 +17,8 @@ namespace beltsim::app {
 struct RunContext
 {
   std::filesystem::path output_dir; ///< everything the run writes goes here
+  int rank = 0;                     ///< MPI rank of this process; only rank 0 writes and prints
+  int ranks = 1;                    ///< MPI ranks of the run (mpirun -np)
 };
 
 class Command
@@ -35,6 +37,9 @@ public:
   /// Runs the command, prints its human-readable report to stdout and returns
   /// the JSON summary (SI units, angles in degrees).
   virtual nlohmann::json run(const RunContext& context) = 0;
+
+  /// Whether the command splits its work over MPI ranks; the others refuse more than one.
+  virtual bool runs_on_ranks() const { return false; }
 };
 
 } // namespace beltsim::app

@@ -213,6 +213,7 @@ RigCommand::Summary RigCommand::summarise() const
       {"pads", pads},
       {"findings", findings},
       {"threads", threads_},
+      {"ranks", 1}, // the rig runs on one MPI rank (Command::runs_on_ranks)
       {"fill_seconds", sim.fill_seconds()},
       {"seconds_per_cycle", cycle_seconds},
   };

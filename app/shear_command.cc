@@ -98,7 +98,8 @@ nlohmann::json ShearCommand::run(const RunContext& context)
                             {"material_file_internal_friction_angle_deg", table_deg},
                             {"tests", tests},
                             {"particles", particles},
-                            {"threads", threads}};
+                            {"threads", threads},
+                            {"ranks", context.ranks}};
   output::write_file_atomically(context.output_dir / "summary.json", summary.dump(2) + "\n");
   const auto png = context.output_dir / "shear.png";
   output::run_plot_script("plot_shear.py",

@@ -289,6 +289,7 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"vdi2341_centre_roll_share", 0.5 + 0.005 * s.belt.trough.wing_angle * degrees_per_radian},
       {"history", history},
       {"threads", threads_},
+      {"ranks", 1}, // the span runs on one MPI rank (Command::runs_on_ranks)
       {"neighbour_rebuilds", sim.dem().neighbour_rebuilds()},
       {"dem_steps", sim.dem().step_count()},
       {"dem_s", r.dem_seconds},
