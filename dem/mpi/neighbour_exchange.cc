@@ -12,24 +12,37 @@ NeighbourExchange::NeighbourExchange(MPI_Comm comm, int lower_rank, int upper_ra
 void NeighbourExchange::exchange(const SideBuffers& send, SideBuffers& recv, bool sizes_known)
 {
   const double start = MPI_Wtime();
-  // Two phases, each a shift along x: first everyone sends up and receives from below, then the
-  // reverse.  On two periodic ranks both neighbours are the same rank, and the phases (tags)
-  // keep its two messages apart.
-  for (int phase = 0; phase < 2; ++phase) {
-    const Side to = phase == 0 ? upper : lower, from = phase == 0 ? lower : upper;
-    if (!sizes_known) {
-      long n_send = static_cast<long>(send[to].size()), n_recv = 0;
-      MPI_Sendrecv(&n_send, 1, MPI_LONG, neighbour_[to], 2 * phase, &n_recv, 1, MPI_LONG,
-                   neighbour_[from], 2 * phase, comm_, MPI_STATUS_IGNORE);
-      recv[from].resize(static_cast<std::size_t>(n_recv));
+  // Both sides at once, so that an exchange waits once.  A message's tag is the side it is sent
+  // to, and a rank receives from its lower neighbour what that one sent up: on two periodic
+  // ranks both neighbours are the same rank, and the tags keep its two messages apart.
+  const auto swap = [&](const void* const out[2], const int out_count[2], void* const in[2],
+                        const int in_count[2], MPI_Datatype type) {
+    MPI_Request requests[4];
+    for (Side s : {lower, upper}) {
+      const Side opposite = s == lower ? upper : lower;
+      MPI_Irecv(in[s], in_count[s], type, neighbour_[s], opposite, comm_, &requests[s]);
+      MPI_Isend(out[s], out_count[s], type, neighbour_[s], s, comm_, &requests[2 + s]);
     }
-    const int rc =
-        MPI_Sendrecv(send[to].data(), static_cast<int>(send[to].size()), MPI_DOUBLE, neighbour_[to],
-                     2 * phase + 1, recv[from].data(), static_cast<int>(recv[from].size()),
-                     MPI_DOUBLE, neighbour_[from], 2 * phase + 1, comm_, MPI_STATUS_IGNORE);
-    if (rc != MPI_SUCCESS)
-      throw std::runtime_error("NeighbourExchange: MPI_Sendrecv failed");
+    if (MPI_Waitall(4, requests, MPI_STATUSES_IGNORE) != MPI_SUCCESS)
+      throw std::runtime_error("NeighbourExchange: MPI_Waitall failed");
+  };
+  if (!sizes_known) {
+    long n_send[2] = {static_cast<long>(send[lower].size()), static_cast<long>(send[upper].size())},
+         n_recv[2] = {0, 0};
+    const void* out[2] = {&n_send[lower], &n_send[upper]};
+    void* in[2] = {&n_recv[lower], &n_recv[upper]};
+    const int one[2] = {1, 1};
+    swap(out, one, in, one, MPI_LONG);
+    for (Side s : {lower, upper})
+      recv[s].resize(static_cast<std::size_t>(n_recv[s]));
   }
+  const void* out[2] = {send[lower].data(), send[upper].data()};
+  void* in[2] = {recv[lower].data(), recv[upper].data()};
+  const int out_count[2] = {static_cast<int>(send[lower].size()),
+                            static_cast<int>(send[upper].size())},
+            in_count[2] = {static_cast<int>(recv[lower].size()),
+                           static_cast<int>(recv[upper].size())};
+  swap(out, out_count, in, in_count, MPI_DOUBLE);
   seconds_ += MPI_Wtime() - start;
 }
 

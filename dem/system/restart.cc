@@ -112,10 +112,19 @@ void read_sensors(InputArchive& in, DemSystem& dem)
     }
 }
 
+// A rank holds only its slab's particles and sums: one rank's file would restart wrong.
+void require_serial(const DemSystem& dem)
+{
+  if (dem.distributed())
+    throw std::runtime_error("restart files are for serial runs only, not for " +
+                             std::to_string(dem.decomposition()->ranks()) + " MPI ranks");
+}
+
 } // namespace
 
 void write_restart(DemSystem& dem, std::ostream& stream)
 {
+  require_serial(dem);
   OutputArchive out(stream);
   out.put_tag(magic);
   out.put(dem.time());
@@ -148,6 +157,7 @@ void write_restart(DemSystem& dem, std::ostream& stream)
 
 void read_restart(DemSystem& dem, std::istream& stream)
 {
+  require_serial(dem);
   InputArchive in(stream);
   try {
     in.expect_tag(magic);

@@ -17,6 +17,7 @@ namespace beltsim::dem {
 //
 // Writing requests a neighbour rebuild at the next step, so the writer and a reader continue
 // from identical neighbour lists.
+// Serial runs only: under a decomposition of more than one rank both throw.
 void write_restart(DemSystem& dem, std::ostream& out);
 void read_restart(DemSystem& dem, std::istream& in);
 
