@@ -33,8 +33,8 @@ private:
   void pack_motion(const ParticleStore& p);
 
   std::array<std::vector<std::size_t>, 2> send_;
-  std::array<double, 2> shift_{0.0, 0.0};
-  std::array<std::size_t, 2> recv_begin_{0, 0}, recv_count_{0, 0};
+  std::array<double, 2> shift_{};
+  std::array<std::size_t, 2> recv_begin_{}, recv_count_{};
   SideBuffers out_, in_;
 };
 
