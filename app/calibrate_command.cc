@@ -245,6 +245,7 @@ nlohmann::json CalibrateCommand::run_repose_search(const RunContext& context)
                             {"trials", trials},
                             {"particles", particles},
                             {"threads", threads},
+                            {"ranks", context.ranks},
                             {"material_file", destination.string()}};
   write_summary_and_plot(context, summary, "plot_calibration.py", "calibration.png");
 
@@ -357,6 +358,7 @@ nlohmann::json CalibrateCommand::run_two_target_search(const RunContext& context
                             {"particles", cylinder_particles},
                             {"shear_particles", shear_particles},
                             {"threads", threads},
+                            {"ranks", context.ranks},
                             {"material_file", destination.string()}};
   write_summary_and_plot(context, summary, "plot_friction_tradeoff.py", "tradeoff.png");
 
