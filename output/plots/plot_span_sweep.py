@@ -7,6 +7,7 @@ import glob
 import json
 import os
 import sys
+from collections import Counter
 
 import matplotlib.pyplot as plt
 
@@ -14,15 +15,23 @@ from figure_file import save_figure
 
 
 def main(sweep_dir):
-    groups = {"tension": ("tension_N", "belt tension [kN]", 1e-3),
-              "spacing": ("idler_spacing_m", "idler spacing [m]", 1.0),
-              "speed": ("belt_speed_m_s", "belt speed [m/s]", 1.0)}
+    groups = {"tension_N": ("belt tension [kN]", 1e-3),
+              "idler_spacing_m": ("idler spacing [m]", 1.0),
+              "belt_speed_m_s": ("belt speed [m/s]", 1.0)}
+    runs = []
+    for path in glob.glob(os.path.join(sweep_dir, "*.json")):
+        with open(path) as f:
+            text = f.read().strip()
+        if text:  # a run still going (or stopped) has written no summary yet
+            runs.append(json.loads(text))
+    # The base case is the value most runs share; each panel varies one quantity about it.
+    base = {k: Counter(r[k] for r in runs).most_common(1)[0][0] for k in groups} if runs else {}
     fig, axes = plt.subplots(1, 3, figsize=(12, 4), sharey=True)
-    for ax, (prefix, (key, label, scale)) in zip(axes, groups.items()):
+    for ax, (key, (label, scale)) in zip(axes, groups.items()):
         rows = []
-        for path in glob.glob(os.path.join(sweep_dir, prefix + "_*.json")):
-            with open(path) as f:
-                s = json.load(f)
+        for s in runs:
+            if any(s[k] != base[k] for k in groups if k != key):
+                continue
             # The summary's resistances are per idler span.
             per_m = 1.0 / s["idler_spacing_m"]
             rows.append((s[key] * scale, s["flexure_resistance_N"] * per_m,
