@@ -68,6 +68,7 @@ void DiagnoseCommand::declare_parameters(dealii::ParameterHandler& prm) const
 void DiagnoseCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
   case_.parse(prm);
+  case_.require_fill();
   frequency_ = case_.rig.make_motion()->frequency();
   diagnosis_.parse(prm, frequency_);
   for (diagnosis::MechanismKind k : diagnosis_.mechanisms)

@@ -12,15 +12,11 @@
 #include <numbers>
 
 namespace beltsim::app {
-namespace {
-
-dem::MaterialTable material_table(const MaterialParameters& m)
+dem::MaterialTable rig_materials(const MaterialParameters& m)
 {
   return rig::rig_material_table(m.particle_material(), m.particle_pair(), m.belt_pair(),
                                  m.end_wall_pair());
 }
-
-} // namespace
 
 void RigCase::declare(dealii::ParameterHandler& prm)
 {
@@ -38,11 +34,16 @@ void RigCase::parse(dealii::ParameterHandler& prm)
   pads.parse(prm);
   dem.parse(prm);
   rig.parse(prm, trough, pads.length);
+  rig.settings.fill.seed = dem.seed;
+  dem.check_time_step(rig_materials(material),
+                      dem::make_size_distribution(material.size_distribution)->min_diameter());
+}
+
+void RigCase::require_fill() const
+{
   if (!rig.restart_file.empty())
     throw InputError("restart/file: the runs of this command start from a fill, not from '" +
                      rig.restart_file + "'");
-  dem.check_time_step(material_table(material),
-                      dem::make_size_distribution(material.size_distribution)->min_diameter());
 }
 
 RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
@@ -56,8 +57,8 @@ RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, 
   dem::DemSettings numerics = dem.settings;
   numerics.time_step = time_step;
   const auto sizes = dem::make_size_distribution(run_material.size_distribution);
-  rig::RigSimulation sim(settings, numerics, material_table(run_material), *sizes,
-                         rig.make_motion(), &std::cerr);
+  rig::RigSimulation sim(settings, numerics, rig_materials(run_material), *sizes, rig.make_motion(),
+                         &std::cerr);
   std::cerr << label << ": seed " << seed << ", " << cycles << " cycles\n";
   if (!sim.fill() || !sim.oscillate())
     throw dem::Interrupted();

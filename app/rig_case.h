@@ -1,6 +1,6 @@
 #pragma once
-// The rig case that `beltsim diagnose` and `beltsim synth` run several times: the parameters of
-// `beltsim rig`, and one run of it with a given seed, material and time step, reduced to the pad
+// The rig case: the parameters of `beltsim rig`, which `beltsim diagnose` and `beltsim synth`
+// read as well, and one run of it with a given seed, material and time step, reduced to the pad
 // traces the diagnosis compares.
 
 #include "analysis/phase_average.h"
@@ -36,8 +36,10 @@ struct RigCase
   DemParameters dem{};
 
   static void declare(dealii::ParameterHandler& prm);
-  // Throws InputError, as `beltsim rig` would for the same case.
+  // Throws InputError for a bad value or a time step above the stable limit.
   void parse(dealii::ParameterHandler& prm);
+  // Throws InputError when the case names a restart file: runs of `run` start from a fill.
+  void require_fill() const;
 
   // Fill and oscillate for `cycles` cycles with this packing seed, material and time step, and
   // return the pads `pad_names` (canonical; "bottom" and "top" are both sides' means).  Throws
@@ -45,6 +47,9 @@ struct RigCase
   RigRun run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
              int cycles, const std::vector<std::string>& pad_names, const std::string& label) const;
 };
+
+// The rig's material table (rig::rig_material_table) of a material.
+dem::MaterialTable rig_materials(const MaterialParameters& material);
 
 // The material with DEM mechanism `kind`'s parameter changed by `change` (in its units, as
 // diagnosis::dem_perturbation names them); throws InputError for a trace mechanism or, for

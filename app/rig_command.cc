@@ -54,44 +54,28 @@ rig::RigRecording recording(const rig::RigSimulation& sim)
 
 void RigCommand::declare_parameters(dealii::ParameterHandler& prm) const
 {
-  TroughParameters::declare(prm);
-  MaterialParameters::declare(prm);
-  PadParameters::declare(prm);
-  RigParameters::declare(prm);
-  DemParameters::declare(prm);
+  RigCase::declare(prm);
   SnapshotParameters::declare(prm);
 }
 
 void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
-  trough_.parse(prm);
-  material_.parse(prm);
-  pads_.parse(prm);
-  dem_.parse(prm);
+  case_.parse(prm);
   snapshots_.parse(prm);
-  rig_.parse(prm, trough_, pads_.length);
-  rig_.settings.fill.seed = dem_.seed;
-  dem_.check_time_step(materials(),
-                       dem::make_size_distribution(material_.size_distribution)->min_diameter());
   try {
-    kh_ = kh_pressures(material_.bulk_density);
+    kh_ = kh_pressures(case_.material.bulk_density);
   } catch (const std::invalid_argument& error) {
     throw InputError("trough/material: " + std::string(error.what()));
   }
-}
-
-dem::MaterialTable RigCommand::materials() const
-{
-  return rig::rig_material_table(material_.particle_material(), material_.particle_pair(),
-                                 material_.belt_pair(), material_.end_wall_pair());
 }
 
 theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
 {
   // The wedge of the same material on the same side, as `beltsim theory` computes it.
   return theory::wedge_pad_pressures(
-      trough_, {material_.internal_friction_angle, material_.wall_friction_angle, bulk_density},
-      pads_.length);
+      case_.trough,
+      {case_.material.internal_friction_angle, case_.material.wall_friction_angle, bulk_density},
+      case_.pads.length);
 }
 
 nlohmann::json RigCommand::run(const RunContext& context)
@@ -107,31 +91,32 @@ nlohmann::json RigCommand::run(const RunContext& context)
 
 void RigCommand::simulate(const RunContext& context)
 {
-  threads_ = dem_.apply_threads();
-  sizes_ = dem::make_size_distribution(material_.size_distribution);
-  sim_ = std::make_unique<rig::RigSimulation>(rig_.settings, dem_.settings, materials(), *sizes_,
-                                              rig_.make_motion(), &std::cerr);
+  threads_ = case_.dem.apply_threads();
+  sizes_ = dem::make_size_distribution(case_.material.size_distribution);
+  sim_ = std::make_unique<rig::RigSimulation>(case_.rig.settings, case_.dem.settings,
+                                              rig_materials(case_.material), *sizes_,
+                                              case_.rig.make_motion(), &std::cerr);
   rig::RigSimulation& sim = *sim_;
   if (snapshots_.snapshot_interval > 0.0)
     sim.dem().add_sensor(
         std::make_unique<output::DemSnapshots>(context.output_dir, snapshots_.snapshot_interval));
   monitor_ =
       &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
-  std::cerr << "rig: " << material_.name << ", " << threads_ << " threads\n";
+  std::cerr << "rig: " << case_.material.name << ", " << threads_ << " threads\n";
   const auto write_restart = [this, dir = context.output_dir] {
     std::ostringstream state(std::ios::binary);
     sim_->write_restart(state);
     output::write_file_atomically(dir / "restart.bin", state.str());
   };
   bool filled = true;
-  if (rig_.restart_file.empty()) {
+  if (case_.rig.restart_file.empty()) {
     filled = sim.fill();
   } else {
-    std::ifstream in(rig_.restart_file, std::ios::binary);
+    std::ifstream in(case_.rig.restart_file, std::ios::binary);
     if (!in)
-      throw InputError("restart/file: cannot open '" + rig_.restart_file + "'");
+      throw InputError("restart/file: cannot open '" + case_.rig.restart_file + "'");
     sim.read_restart(in);
-    std::cerr << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
+    std::cerr << "rig: continuing from " << case_.rig.restart_file << " at t = " << sim.dem().time()
               << " s, cycle " << sim.cycles_run() << "\n";
   }
   const trough::FillReport& fill = sim.fill_report();
@@ -139,7 +124,7 @@ void RigCommand::simulate(const RunContext& context)
             << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
             << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
             << fill.kinetic_energy << " J, " << sim.fill_seconds() << " s\n";
-  sim.set_checkpoint(rig_.checkpoint_cycles, write_restart);
+  sim.set_checkpoint(case_.rig.checkpoint_cycles, write_restart);
   cycles_before_ = sim.cycles_run();
   finished_ = filled && sim.oscillate();
   if (!finished_)
@@ -156,8 +141,8 @@ RigCommand::Summary RigCommand::summarise() const
   const trough::FillReport& fill = sim.fill_report();
   Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}, {}};
   const rig::RigResults& results = out.results;
-  out.findings = rig::paper_findings(
-      {results, out.kh_dem, trough_.loaded_wing_length, sim.motion().frequency(), material_.name});
+  out.findings = rig::paper_findings({results, out.kh_dem, case_.trough.loaded_wing_length,
+                                      sim.motion().frequency(), case_.material.name});
   const analysis::ProfileSummary& open = results.profile.open_summary;
   const analysis::ProfileSummary& closed = results.profile.closed_summary;
   const double cycles_now = sim.cycles_run() - cycles_before_;
@@ -177,7 +162,7 @@ RigCommand::Summary RigCommand::summarise() const
                         {"unit", f.unit},
                         {"met", f.met()}});
   out.json = {
-      {"material", material_.name},
+      {"material", case_.material.name},
       {"interrupted", !finished_},
       {"particles", fill.particles},
       {"fill_mass_kg", fill.mass},
@@ -191,7 +176,7 @@ RigCommand::Summary RigCommand::summarise() const
       {"wall_contacts_dropped", sim.dem().wall_contacts_dropped()},
       {"cycles_used", results.cycles_used},
       {"cycles_run", sim.cycles_run()},
-      {"restarted_from", rig_.restart_file},
+      {"restarted_from", case_.rig.restart_file},
       {"open_max_pressure_Pa", open.max_pressure},
       {"closed_max_pressure_Pa", closed.max_pressure},
       {"open_mean_pressure_Pa", open.mean_pressure},
@@ -201,7 +186,7 @@ RigCommand::Summary RigCommand::summarise() const
       {"closed_peak_fraction", closed.peak_fraction},
       {"kh_active_pressure_Pa", kh_.active},
       {"kh_passive_pressure_Pa", kh_.passive},
-      {"kh_bulk_density", material_.bulk_density},
+      {"kh_bulk_density", case_.material.bulk_density},
       // The same wedge with the bulk density the DEM fill reached: theory and DEM then carry
       // the same mass per trough length (docs/validation.md).
       {"kh_active_pressure_dem_density_Pa", out.kh_dem.active},
@@ -228,7 +213,7 @@ void RigCommand::report(const Summary& summary) const
   const analysis::ProfileSummary& closed = results.profile.closed_summary;
   char line[160];
   std::printf("Rig: %s, %zu particles, bulk density %.0f kg/m^3, %d cycles averaged\n",
-              material_.name.c_str(), fill.particles, fill.bulk_density, results.cycles_used);
+              case_.material.name.c_str(), fill.particles, fill.bulk_density, results.cycles_used);
   std::printf("  %-14s %12s %12s\n", "pad", "open [Pa]", "closed [Pa]");
   for (const rig::PadResult& p : results.pads) {
     std::snprintf(line, sizeof line, "  %-14s %12.0f %12.0f\n", p.name.c_str(), p.open_mean,
@@ -236,7 +221,7 @@ void RigCommand::report(const Summary& summary) const
     std::fputs(line, stdout);
   }
   std::printf("  %-14s %12.0f %12.0f   (Krause-Hettler active / passive, %.0f kg/m^3)\n",
-              "KH wedge", kh_.active, kh_.passive, material_.bulk_density);
+              "KH wedge", kh_.active, kh_.passive, case_.material.bulk_density);
   std::printf("  %-14s %12.0f %12.0f   (the same at the DEM's %.0f kg/m^3)\n", "KH wedge",
               summary.kh_dem.active, summary.kh_dem.passive, fill.bulk_density);
   std::printf("  profile mean   %12.0f %12.0f\n  profile max    %12.0f %12.0f\n",
@@ -245,7 +230,7 @@ void RigCommand::report(const Summary& summary) const
               closed.peak_distance, 100.0 * closed.peak_fraction);
   std::printf("  distance [m]  open [Pa]  closed [Pa]\n");
   for (std::size_t b = 0; b < results.profile.distance.size(); ++b)
-    if (results.profile.distance[b] < trough_.loaded_wing_length)
+    if (results.profile.distance[b] < case_.trough.loaded_wing_length)
       std::printf("  %10.3f %10.0f %12.0f\n", results.profile.distance[b], results.profile.open[b],
                   results.profile.closed[b]);
   std::printf("  %-40s %10s %21s %-3s %s\n", "paper finding", "value", "paper's range", "", "met");
@@ -306,7 +291,7 @@ void RigCommand::write(const RunContext& context, const Summary& summary) const
   h5.write("/motion/phase", phase, "cycle");
   h5.write("/motion/side_angle", angle, "deg");
   output::write_sensor_series(h5, "/dem", *monitor_); // this run's part, fill included
-  h5.set_attribute("/", "material", material_.name);
+  h5.set_attribute("/", "material", case_.material.name);
   h5.commit();
 
   output::write_file_atomically(dir / "summary.json", summary.json.dump(2) + "\n");

@@ -3,12 +3,8 @@
 // and report pad traces and load profiles against Krause-Hettler's active and passive wedges.
 
 #include "app/command.h"
-#include "app/parameters/dem_parameters.h"
-#include "app/parameters/material_parameters.h"
-#include "app/parameters/pad_parameters.h"
-#include "app/parameters/rig_parameters.h"
 #include "app/parameters/snapshot_parameters.h"
-#include "app/parameters/trough_parameters.h"
+#include "app/rig_case.h"
 #include "dem/sensors/contact_monitor.h"
 #include "rig/rig_findings.h"
 #include "rig/rig_results.h"
@@ -48,16 +44,10 @@ private:
   void report(const Summary& summary) const; // the table on stdout
   void write(const RunContext& context, const Summary& summary) const; // CSV, HDF5, JSON, plots
 
-  // The rig's material table (rig::rig_material_table).
-  dem::MaterialTable materials() const;
   // Krause-Hettler active and passive pad pressures [Pa] of the material at a bulk density.
   theory::WedgePadPressures kh_pressures(double bulk_density) const;
 
-  TroughParameters trough_{};
-  MaterialParameters material_{};
-  PadParameters pads_{};
-  RigParameters rig_{};
-  DemParameters dem_{};
+  RigCase case_{};
   SnapshotParameters snapshots_{};
   theory::WedgePadPressures kh_{}; // at material/bulk density
 

@@ -46,6 +46,7 @@ void SynthCommand::declare_parameters(dealii::ParameterHandler& prm) const
 void SynthCommand::parse_parameters(dealii::ParameterHandler& prm)
 {
   case_.parse(prm);
+  case_.require_fill();
   synth_.parse(prm, case_.rig.settings.pads.sample_interval);
   if (synth_.effect && diagnosis::needs_simulation(*synth_.effect) && synth_.effect_size) {
     const double change = *synth_.effect_size - mechanism_reference(case_.material, *synth_.effect);

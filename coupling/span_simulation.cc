@@ -437,11 +437,8 @@ void SpanSimulation::write_restart(std::ostream& stream)
   out.put<std::uint8_t>(iterating_ ? 1 : 0);
   out.put<std::int32_t>(next_iteration_);
   out.put<std::uint64_t>(removed_after_fill_);
-  const trough::FillReport& f = results_.fill;
-  for (std::size_t n : {f.generated, f.removed_by_shaping, f.lost, f.particles})
-    out.put<std::uint64_t>(n);
-  for (double v : {f.mass, f.bulk_density, f.kinetic_energy, rigid_k_[0], rigid_k_[1],
-                   results_.fe_seconds, results_.coupling_seconds})
+  trough::write_fill_report(out, results_.fill);
+  for (double v : {rigid_k_[0], rigid_k_[1], results_.fe_seconds, results_.coupling_seconds})
     out.put(v);
   out.put_vector(current_.rows() > 0 ? current_.flat() : std::vector<double>{});
   out.put_vector(last_loads_);
@@ -472,11 +469,8 @@ void SpanSimulation::read_restart(std::istream& stream)
                              "(fill or speed ramp), which cannot be continued; rerun the case");
   next_iteration_ = in.get<std::int32_t>();
   removed_after_fill_ = in.get<std::uint64_t>();
-  trough::FillReport& f = results_.fill;
-  for (std::size_t* n : {&f.generated, &f.removed_by_shaping, &f.lost, &f.particles})
-    *n = in.get<std::uint64_t>();
-  for (double* v : {&f.mass, &f.bulk_density, &f.kinetic_energy, &rigid_k_[0], &rigid_k_[1],
-                    &results_.fe_seconds, &results_.coupling_seconds})
+  results_.fill = trough::read_fill_report(in);
+  for (double* v : {&rigid_k_[0], &rigid_k_[1], &results_.fe_seconds, &results_.coupling_seconds})
     *v = in.get<double>();
   current_ = motion_->shape(0.0);
   current_.set_flat(in.get_vector<double>());

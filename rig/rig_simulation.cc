@@ -182,13 +182,7 @@ void RigSimulation::write_restart(std::ostream& stream)
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put(t_start_);
   out.put<std::int64_t>(step_start_);
-  out.put<std::uint64_t>(fill_.generated);
-  out.put<std::uint64_t>(fill_.removed_by_shaping);
-  out.put<std::uint64_t>(fill_.lost);
-  out.put<std::uint64_t>(fill_.particles);
-  out.put(fill_.mass);
-  out.put(fill_.bulk_density);
-  out.put(fill_.kinetic_energy);
+  trough::write_fill_report(out, fill_);
   dem::write_restart(dem_, stream);
 }
 
@@ -207,13 +201,7 @@ void RigSimulation::read_restart(std::istream& stream)
                              "continued; rerun the case");
   t_start_ = in.get<double>();
   step_start_ = in.get<std::int64_t>();
-  fill_.generated = in.get<std::uint64_t>();
-  fill_.removed_by_shaping = in.get<std::uint64_t>();
-  fill_.lost = in.get<std::uint64_t>();
-  fill_.particles = in.get<std::uint64_t>();
-  fill_.mass = in.get<double>();
-  fill_.bulk_density = in.get<double>();
-  fill_.kinetic_energy = in.get<double>();
+  fill_ = trough::read_fill_report(in);
   // The sensors and the motion first: the DEM restart restores their state.
   start_motion();
   dem::read_restart(dem_, stream);

@@ -73,4 +73,23 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
   return finish();
 }
 
+void write_fill_report(dem::OutputArchive& out, const FillReport& report)
+{
+  for (std::size_t n : {report.generated, report.removed_by_shaping, report.lost, report.particles})
+    out.put<std::uint64_t>(n);
+  for (double v : {report.mass, report.bulk_density, report.kinetic_energy})
+    out.put(v);
+}
+
+FillReport read_fill_report(dem::InputArchive& in)
+{
+  FillReport report;
+  for (std::size_t* n :
+       {&report.generated, &report.removed_by_shaping, &report.lost, &report.particles})
+    *n = in.get<std::uint64_t>();
+  for (double* v : {&report.mass, &report.bulk_density, &report.kinetic_energy})
+    *v = in.get<double>();
+  return report;
+}
+
 } // namespace beltsim::trough

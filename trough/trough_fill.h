@@ -3,6 +3,7 @@
 // shape the surface to the surcharge angle with the material edge L up each wing, settle again.
 // The rig and the coupled span both fill this way, so it lives with the trough, not in a scene.
 
+#include "dem/core/binary_archive.h"
 #include "dem/particles/size_distribution.h"
 #include "dem/system/dem_system.h"
 #include "trough/trough_section.h"
@@ -43,6 +44,10 @@ struct FillReport
   double bulk_density = 0.0;   // mass / (fill cross-section area × trough length) [kg/m³]
   double kinetic_energy = 0.0; // at the end of the second settling [J]
 };
+
+// The report in a restart file: the rig and the span both carry it, in this layout.
+void write_fill_report(dem::OutputArchive& out, const FillReport& report);
+FillReport read_fill_report(dem::InputArchive& in);
 
 // Advances the DEM by a number of steps; returns false if the run was interrupted.
 using Stepper = std::function<bool(long steps)>;

@@ -39,6 +39,7 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
                    "diagnosis/seeds");
   expect_bad_input("rig " + rig_case + "--recording \"left bottom=" + sample + "\"",
                    "--recording is an option of beltsim diagnose");
+  expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");
   expect_bad_input("synth " + rig_case + "--set synth/effect=cohesion", "synth/effect size");
   expect_bad_input("synth " + rig_case + "--set synth/effect=sensor_glue", "synth/effect");
 }
