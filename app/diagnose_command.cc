@@ -90,14 +90,13 @@ nlohmann::json DiagnoseCommand::run(const RunContext& context)
 
 void DiagnoseCommand::simulate()
 {
-  std::vector<std::string> pads;
   for (const recordings::PadRecording& r : diagnosis_.recordings)
-    pads.push_back(r.pad);
-  const int cycles = diagnosis_.cycles_to_simulate(frequency_);
+    pads_.push_back(r.pad);
+  cycles_ = diagnosis_.cycles_to_simulate(frequency_);
   case_.dem.apply_threads();
   for (int k = 0; k < diagnosis_.seeds; ++k) {
-    RigRun run = case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles,
-                           pads, "diagnose: base run " + std::to_string(k + 1));
+    RigRun run = case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_,
+                           pads_, "diagnose: base run " + std::to_string(k + 1));
     clock_ = run.clock;
     base_.push_back(std::move(run.pads));
     ++simulations_;
@@ -109,7 +108,7 @@ void DiagnoseCommand::simulate()
     const diagnosis::DemPerturbation p = diagnosis::dem_perturbation(kind);
     for (int k = 0; k < diagnosis_.seeds; ++k) {
       RigRun run = case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
-                             case_.dem.settings.time_step, cycles, pads,
+                             case_.dem.settings.time_step, cycles_, pads_,
                              "diagnose: " + p.parameter + " + " + std::to_string(p.step) +
                                  ", run " + std::to_string(k + 1));
       perturbed_[kind].push_back(std::move(run.pads));
@@ -118,7 +117,54 @@ void DiagnoseCommand::simulate()
   }
 }
 
-diagnosis::Diagnosis DiagnoseCommand::analyse() const
+std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::Mechanism& chosen,
+                                                              double u)
+{
+  using diagnosis::MechanismKind;
+  const MechanismKind kind = chosen.kind();
+  RigCase at_estimate = case_;
+  diagnosis::DemPerturbation p;
+  double reference = 0.0;
+  if (diagnosis::needs_simulation(kind)) {
+    p = diagnosis::dem_perturbation(kind);
+    // Within a tenth of the library's step the perturbed runs are the secant there already.
+    if (std::abs(u - p.step) < 0.1 * std::abs(p.step) || u == 0.0)
+      return nullptr;
+    p.step = u;
+    reference = mechanism_reference(case_.material, kind);
+    at_estimate.material = with_mechanism(case_.material, kind, u);
+  } else if (kind == MechanismKind::rig_compliance) {
+    // Under-travel as the drive makes it, where the library has only its first order.
+    reference = case_.rig.drive.stroke;
+    p = {kind, chosen.parameter(), chosen.unit(), -u * reference};
+    if (p.step == 0.0)
+      return nullptr;
+    at_estimate.rig.drive.stroke = reference + p.step;
+    try {
+      at_estimate.rig.make_motion();
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "diagnose: the first estimate is kept; the drive cannot run it: " << e.what()
+                << "\n";
+      return nullptr;
+    }
+  } else {
+    return nullptr; // an operator that is exact on the traces
+  }
+  std::vector<diagnosis::PadTraces> runs;
+  char label[160];
+  for (int k = 0; k < diagnosis_.seeds; ++k) {
+    std::snprintf(label, sizeof label, "diagnose: refining, %s = %.6g %s, run %d",
+                  p.parameter.c_str(), reference + p.step, p.unit.c_str(), k + 1);
+    runs.push_back(at_estimate
+                       .run(seed_of(case_, k), at_estimate.material, case_.dem.settings.time_step,
+                            cycles_, pads_, label)
+                       .pads);
+    ++simulations_;
+  }
+  return std::make_unique<diagnosis::DemMechanism>(p, reference, base_, std::move(runs));
+}
+
+diagnosis::Diagnosis DiagnoseCommand::analyse()
 {
   const diagnosis::TraceContext context =
       diagnosis::trace_context(base_, clock_, case_.rig.drive.stroke);
@@ -140,6 +186,7 @@ diagnosis::Diagnosis DiagnoseCommand::analyse() const
   input.simulation_clock = clock_;
   for (const auto& m : library)
     input.mechanisms.push_back(m.get());
+  input.refine = [this](const diagnosis::Mechanism& chosen, double u) { return refine(chosen, u); };
   try {
     return diagnosis::diagnose(input, diagnosis_.settings);
   } catch (const std::invalid_argument& e) {
@@ -190,6 +237,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"wall_s", now() - start_},
       // Beyond the keys of issue 14:
       {"unit", named ? nlohmann::json(d.unit) : nlohmann::json(nullptr)},
+      {"first_estimate", finite_or_null(d.first_estimate)},
       {"p_value", d.p_value},
       {"chi2", d.global.chi2},
       {"chi2_null_mean", d.global.null_mean},
@@ -254,7 +302,11 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
   md << "\n## Fit and validation\n\n";
   if (std::isfinite(d.estimate))
     md << d.mechanism << ": " << d.parameter << " = " << d.estimate << " " << d.unit << " (95 % CI "
-       << d.ci_low << " to " << d.ci_high << ")\n\n";
+       << d.ci_low << " to " << d.ci_high << ")"
+       << (std::isfinite(d.first_estimate) ? ", refined with simulations at the first estimate, " +
+                                                 std::to_string(d.first_estimate) + " " + d.unit
+                                           : std::string())
+       << "\n\n";
   md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
      << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "
      << d.heldout_cycles_rmse_after << " Pa; held-out pad " << d.heldout_pad << " "

@@ -28,8 +28,10 @@ public:
 
 private:
   // The steps of run(), in order.
-  void simulate();                      // seeds, and perturbed runs per DEM mechanism
-  diagnosis::Diagnosis analyse() const; // the method on the traces
+  void simulate();                // seeds, and perturbed runs per DEM mechanism
+  diagnosis::Diagnosis analyse(); // the method on the traces
+  // Runs of every seed with the chosen mechanism at its first estimate u (diagnosis::Refinement).
+  std::unique_ptr<diagnosis::Mechanism> refine(const diagnosis::Mechanism& chosen, double u);
   nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
   void report(const diagnosis::Diagnosis& d) const; // stdout
   void write(const RunContext& context, const nlohmann::json& summary,
@@ -40,6 +42,8 @@ private:
   double frequency_ = 0.0;
 
   // Set by simulate().
+  std::vector<std::string> pads_; // recorded pads, canonical
+  int cycles_ = 0;                // simulated per run
   std::vector<diagnosis::PadTraces> base_;
   std::map<diagnosis::MechanismKind, std::vector<diagnosis::PadTraces>> perturbed_;
   analysis::CycleClock clock_;

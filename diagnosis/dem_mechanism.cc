@@ -30,6 +30,8 @@ DemMechanism::DemMechanism(DemPerturbation perturbation, double reference,
     : p_(std::move(perturbation)), reference_(reference), base_(std::move(base)),
       perturbed_(std::move(perturbed))
 {
+  if (p_.step == 0.0)
+    throw std::invalid_argument(name() + ": a perturbation of zero has no signature");
   if (base_.size() != perturbed_.size())
     throw std::invalid_argument(name() + ": " + std::to_string(perturbed_.size()) +
                                 " perturbed runs for " + std::to_string(base_.size()) + " seeds");
@@ -37,8 +39,8 @@ DemMechanism::DemMechanism(DemPerturbation perturbation, double reference,
 
 double DemMechanism::lower() const
 {
-  // Friction, cohesion and spread cannot go below zero.
-  return std::max(-reference_, -3.0 * p_.step);
+  // Friction, cohesion, spread and stroke cannot go below zero.
+  return std::max(-reference_, -3.0 * std::abs(p_.step));
 }
 
 PadTraces DemMechanism::apply(const PadTraces& pads, std::size_t seed, double u) const

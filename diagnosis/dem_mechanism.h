@@ -6,6 +6,7 @@
 
 #include "diagnosis/mechanism.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,9 +38,9 @@ public:
   std::string unit() const override { return p_.unit; }
   double reported(double u) const override { return reference_ + u; }
   double step() const override { return p_.step; }
-  // No further than three steps from the runs: the response is linear between them.
+  // No further than three steps from the runs, either way: the response is linear between them.
   double lower() const override;
-  double upper() const override { return 3.0 * p_.step; }
+  double upper() const override { return 3.0 * std::abs(p_.step); }
   // p' = p + (u / step) (p_perturbed - p_base) of this seed, sample by sample.
   PadTraces apply(const PadTraces& pads, std::size_t seed, double u) const override;
 

@@ -278,6 +278,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       train_pads.push_back(p);
   out.heldout_pad = n_pads > 1 ? input.pads[held_pad] : "";
 
+  std::unique_ptr<Mechanism> refined; // outlives the cells it makes
+  out.first_estimate = nan;
   const CellEstimate sim_after = chosen ? [&] {
     const CycleCells train =
         select_pads(select_cycles(rec_cells, cycles.front(), train_end), train_pads);
@@ -285,14 +287,24 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const ProjectedFrame train_frame = noise_frame(
         rec_train.variance, base, index, bins, phase_shift_direction(base, n_pads, bins, index));
-    const MechanismFit fit = fit_mechanism(*chosen, model, index, rec_train.mean, train_frame);
-    out.parameter = chosen->parameter();
-    out.unit = chosen->unit();
-    out.estimate = chosen->reported(fit.u);
-    const double lo = chosen->reported(fit.low), hi = chosen->reported(fit.high);
+    MechanismFit fit = fit_mechanism(*chosen, model, index, rec_train.mean, train_frame);
+    const Mechanism* fitted = chosen;
+    // A linear response from one perturbed run (or a first-order operator) is biased at an
+    // estimate several steps away: fit again to the secant through runs at the estimate.
+    if (input.refine)
+      refined = input.refine(*chosen, fit.u);
+    if (refined) {
+      out.first_estimate = chosen->reported(fit.u);
+      fit = fit_mechanism(*refined, model, index, rec_train.mean, train_frame);
+      fitted = refined.get();
+    }
+    out.parameter = fitted->parameter();
+    out.unit = fitted->unit();
+    out.estimate = fitted->reported(fit.u);
+    const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
-    return model.cells(chosen, fit.u);
+    return model.cells(fitted, fit.u);
   }()
                                       : base;
   if (!chosen)

@@ -9,6 +9,8 @@
 #include "diagnosis/mechanism.h"
 
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,11 @@ struct DiagnosisSettings
   int heldout_pad = -1;            // index into the pads; -1: the last
 };
 
+// Simulations at the first estimate u of the chosen mechanism (internal coordinate): the
+// mechanism whose signature is the secant through today's runs and runs at u, or nullptr where
+// the signature is exact already (the sensor operators) or u is too small to run.
+using Refinement = std::function<std::unique_ptr<Mechanism>(const Mechanism& chosen, double u)>;
+
 struct DiagnosisInput
 {
   std::vector<std::string> pads;         // names, in the order of the traces
@@ -35,6 +42,7 @@ struct DiagnosisInput
   std::vector<PadTraces> simulation;     // per seed, one series per pad, from the oscillation
   analysis::CycleClock simulation_clock; // of the simulation
   std::vector<const Mechanism*> mechanisms;
+  Refinement refine; // empty: the first estimate is final
 };
 
 struct RankedMechanism
@@ -70,7 +78,10 @@ struct Diagnosis
   std::string mechanism; // a library name, "none", "unexplained" or "not_separable"
   std::string parameter, unit;
   double estimate = 0.0, ci_low = 0.0, ci_high = 0.0; // NaN unless a mechanism is named
-  std::vector<RankedMechanism> ranking;               // by LM, largest first
+  // The estimate from the library's signature, before the refinement with simulations at it
+  // (NaN without a refinement).
+  double first_estimate = 0.0;
+  std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
   std::vector<std::pair<std::string, double>> detection_limits; // in the parameter's units
   std::string heldout_pad;

@@ -45,7 +45,7 @@ struct Case
 
   Diagnosis run(const PadTraces& recording, const std::vector<const Mechanism*>& extra = {}) const
   {
-    DiagnosisInput in{rig.pads, recording, sim, rig.simulation_clock(), {}};
+    DiagnosisInput in{rig.pads, recording, sim, rig.simulation_clock(), {}, {}};
     for (const auto& m : library)
       in.mechanisms.push_back(m.get());
     in.mechanisms.insert(in.mechanisms.end(), extra.begin(), extra.end());
@@ -158,6 +158,55 @@ TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
   EXPECT_EQ(d.ranking.front().mechanism, "rolling_resistance");
   EXPECT_EQ(d.mechanism, "rolling_resistance");
   EXPECT_EQ(d.parameter, "material/rolling friction");
+  EXPECT_LE(d.ci_low, truth);
+  EXPECT_GE(d.ci_high, truth);
+}
+
+// A DEM mechanism whose response is not linear: the change of the cycle's shape grows as
+// w + w^2 / 4 with the parameter's change w (in library steps).  Its perturbed run at one step
+// says 1.25 per step, so the linear fit overestimates a truth of w = 2 (effect 3) at w = 2.4;
+// the runs at that first estimate give the secant 1.6 per step, and the refit lands at 1.875.
+TEST(RefinedDemMechanism, RunsAtTheFirstEstimateRemoveMostOfTheLinearBias)
+{
+  const Case c(909);
+  const auto effect = [](double w) { return w + 0.25 * w * w; };
+  const auto perturb = [&](PadTraces traces, const analysis::CycleClock& clock, double w) {
+    for (std::size_t p = 0; p < traces.size(); ++p)
+      for (std::size_t i = 0; i < traces[p].time.size(); ++i)
+        traces[p].value[i] += effect(w) * 30.0 *
+                              std::sin(4.0 * std::numbers::pi * clock.phase(traces[p].time[i]) +
+                                       static_cast<double>(p));
+    return traces;
+  };
+  const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
+  const auto runs_at = [&](double w) {
+    std::vector<PadTraces> out;
+    for (const PadTraces& seed : c.sim)
+      out.push_back(perturb(seed, c.rig.simulation_clock(), w));
+    return out;
+  };
+  const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
+  const double w_truth = 2.0, truth = 0.3 + w_truth * step.step;
+  std::mt19937_64 rng(1010);
+  const PadTraces recording = c.rig.recording(
+      rng, [&](PadTraces p) { return perturb(std::move(p), c.rig.recording_clock(), w_truth); });
+
+  DiagnosisInput in{c.rig.pads, recording, c.sim, c.rig.simulation_clock(), {&rolling}, {}};
+  int refinements = 0;
+  in.refine = [&](const Mechanism& chosen, double u) -> std::unique_ptr<Mechanism> {
+    ++refinements;
+    DemPerturbation at = dem_perturbation(chosen.kind());
+    at.step = u;
+    return std::make_unique<DemMechanism>(at, 0.3, c.sim, runs_at(u / step.step));
+  };
+  const Diagnosis d = diagnose(in, DiagnosisSettings{});
+  SCOPED_TRACE(d.sentence);
+  ASSERT_EQ(d.mechanism, "rolling_resistance");
+  EXPECT_EQ(refinements, 1);
+  // Without noise: first 0.3 + 0.24 = 0.54, refined 0.3 + 0.1875 = 0.4875 against the truth 0.5.
+  // The noise moves both estimates alike, so the refit's move is what must match the secant's.
+  EXPECT_NEAR(d.first_estimate - d.estimate, 0.0525, 0.25 * 0.0525);
+  EXPECT_LT(std::abs(d.estimate - truth), std::abs(d.first_estimate - truth));
   EXPECT_LE(d.ci_low, truth);
   EXPECT_GE(d.ci_high, truth);
 }
