@@ -1,5 +1,7 @@
 #include "diagnosis/cell_estimate.h"
 
+#include "diagnosis/distributions.h"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -90,7 +92,8 @@ CellEstimate recording_estimate(const CycleCells& cells, const std::vector<std::
     throw std::invalid_argument("a recording needs at least 3 complete cycles, found " +
                                 std::to_string(rows.size()));
   const RowStatistics s = row_statistics(cells, rows);
-  CellEstimate out{s.mean, s.variance_of_mean, std::vector<double>(s.mean.size() + cells.pads)};
+  CellEstimate out{
+      s.mean, s.variance_of_mean, std::vector<double>(s.mean.size() + cells.pads), {}, {}};
   const int half = variance_smoothing_bins / 2;
   for (int p = 0; p < cells.pads; ++p)
     for (int b = 0; b < cells.bins; ++b) {
@@ -129,21 +132,34 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
   }
   CellEstimate out{std::vector<double>(n_cells + pads, 0.0),
                    std::vector<double>(n_cells + pads, 0.0),
-                   std::vector<double>(n_cells + pads, 0.0)};
+                   std::vector<double>(n_cells + pads, 0.0),
+                   {},
+                   {}};
   for (const RowStatistics& s : per_seed)
     for (std::size_t k = 0; k < n_cells; ++k)
       out.mean[k] += s.mean[k] / m;
   for (const auto& d : seed_drifts)
     for (int p = 0; p < pads; ++p)
       out.mean[n_cells + p] += d[p].value / m;
-  // Seed-to-seed spread pooled over a pad's bins, and over the pads relative to the square of
-  // their level: with three seeds one cell's spread has two degrees of freedom, one pad's
-  // packing offset too, and a z-score divided by such a spread has no variance.
-  std::vector<double> between(pads, 0.0), within(pads, 0.0), level(pads, 0.0);
-  double between_sum = 0.0, within_sum = 0.0, level_sum = 0.0;
+  // Seed-to-seed spreads pooled over the pads: with three seeds one pad's spread has two
+  // degrees of freedom, and a z-score divided by such a spread has no variance.  Offsets and
+  // the rest pool relative to the square of the pads' levels, swing scales (relative already)
+  // as they are.
+  out.swing_packing.assign(pads, 0.0);
+  out.swing_loading.assign(n_cells + pads, 0.0);
+  std::vector<double> between(pads, 0.0), within(pads, 0.0), level(pads, 0.0), shape(pads, 0.0);
+  double between_sum = 0.0, rest_sum = 0.0, swing_sum = 0.0, within_sum = 0.0, level_sum = 0.0,
+         within_swing_sum = 0.0;
   for (int p = 0; p < pads; ++p) {
+    double pad_mean = 0.0;
+    for (int b = 0; b < bins; ++b)
+      pad_mean += out.mean[p * bins + b] / bins;
+    double a2 = 0.0;
     for (int b = 0; b < bins; ++b) {
       const std::size_t k = p * bins + b;
+      out.swing_loading[k] = out.mean[k] - pad_mean;
+      a2 += out.swing_loading[k] * out.swing_loading[k];
+      shape[p] += out.swing_loading[k] * out.swing_loading[k] / bins;
       level[p] += out.mean[k] * out.mean[k] / bins;
       for (const RowStatistics& s : per_seed) {
         if (m > 1)
@@ -151,15 +167,69 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
         within[p] += s.variance_of_mean[k] / m / bins;
       }
     }
+    double swing = 0.0, rest = 0.0;
+    // The cycle-to-cycle part of a seed's swing scale, from each cycle's own: it keeps the
+    // correlation between bins (AR noise) that the cells' variances leave out.
+    for (std::size_t si = 0; si < seeds.size(); ++si) {
+      const CycleCells& c = seeds[si];
+      const double rows = static_cast<double>(c.rows());
+      double b_sum = 0.0, b_sq = 0.0;
+      for (const std::vector<double>& row : c.value) {
+        double beta = 0.0;
+        for (int b = 0; b < bins; ++b) {
+          const std::size_t k = p * bins + b;
+          beta += a2 > 0.0 ? (row[k] - per_seed[si].mean[k]) * out.swing_loading[k] / a2 : 0.0;
+        }
+        b_sum += beta;
+        b_sq += beta * beta;
+      }
+      within_swing_sum += (b_sq - b_sum * b_sum / rows) / (rows - 1.0) / rows / m / pads;
+    }
+    for (const RowStatistics& s : per_seed) {
+      double alpha = 0.0, beta = 0.0;
+      for (int b = 0; b < bins; ++b) {
+        const std::size_t k = p * bins + b;
+        alpha += (s.mean[k] - out.mean[k]) / bins;
+        beta += a2 > 0.0 ? (s.mean[k] - out.mean[k]) * out.swing_loading[k] / a2 : 0.0;
+      }
+      for (int b = 0; b < bins; ++b) {
+        const std::size_t k = p * bins + b;
+        const double e = s.mean[k] - out.mean[k] - alpha - beta * out.swing_loading[k];
+        rest += m > 1 && bins > 2 ? e * e / (m - 1) / (bins - 2) : 0.0;
+      }
+      swing += m > 1 ? beta * beta / (m - 1) : 0.0;
+    }
     between_sum += between[p];
+    rest_sum += rest;
+    swing_sum += swing / pads;
     within_sum += within[p];
     level_sum += level[p];
   }
+  // Swing scales enter only where the seeds show them beyond their cycle noise (an F pre-test
+  // at 5 %): the estimate's own noise would otherwise hide a gain or under-travel in a rig
+  // whose packings all swing alike.
+  double cycle_dof = 0.0;
+  for (const CycleCells& s : seeds)
+    cycle_dof += pads * (s.rows() - 1.0);
+  const bool swings_differ =
+      m > 1 && within_swing_sum > 0.0 &&
+      f_survival(swing_sum / within_swing_sum, pads * (m - 1.0), cycle_dof) < 0.05;
+  const double swing_packing = swings_differ ? std::max(0.0, swing_sum - within_swing_sum) : 0.0;
+  // The seeds' spread per bin, less its cycle part, is offset + swing + rest: the offset is
+  // what the other two leave (as one term before the swing had its own).
+  double swing_part = 0.0;
+  for (int p = 0; p < pads; ++p)
+    swing_part += swing_packing * shape[p];
+  const double rest_sum_net = std::max(0.0, rest_sum - within_sum);
+  const double offset_net = std::max(0.0, between_sum - within_sum - swing_part - rest_sum_net);
   for (int p = 0; p < pads; ++p) {
     const double share = level_sum > 0.0 ? level[p] / level_sum : 1.0 / pads;
+    out.swing_packing[p] = swing_packing;
+    const double rest = share * rest_sum_net;
     for (int b = 0; b < bins; ++b) {
-      out.variance[p * bins + b] = std::max(share * between_sum, within[p]) / m;
-      out.packing[p * bins + b] = std::max(0.0, share * (between_sum - within_sum));
+      const std::size_t k = p * bins + b;
+      out.variance[k] = std::max(share * between_sum, within[p]) / m + rest;
+      out.packing[k] = share * offset_net;
     }
     double drift_between = 0.0, drift_within = 0.0;
     for (const auto& d : seed_drifts) {

@@ -16,9 +16,16 @@ struct CellEstimate
 {
   std::vector<double> mean;     // pads * bins phase cells, then pads drift cells
   std::vector<double> variance; // of each mean
-  // Simulations only: the variance of one packing about the mean of all packings.  The rig's
-  // material is one more packing, whose offset no cycle-to-cycle spread of the recording shows.
+  // Simulations only.  The rig's material is one more packing, whose difference from the mean
+  // of the simulated ones no cycle-to-cycle spread of the recording shows.  A packing offsets a
+  // pad's whole cycle and scales its swing (docs/diagnosis.md, step 2): `packing` is the
+  // variance of the offset [Pa^2] in each of the pad's cells, `swing_packing` the variance of the
+  // relative swing scale [-] per pad, and `swing_loading` what a unit scale adds to each cell,
+  // the pad's cycle shape about its mean [Pa] (0 for drift cells).  What is left of a packing's
+  // difference, cell by cell, is in `variance`.
   std::vector<double> packing;
+  std::vector<double> swing_packing; // per pad
+  std::vector<double> swing_loading;
 };
 
 // pads * bins phase cells and pads drift cells.
@@ -38,8 +45,9 @@ CellEstimate recording_estimate(const CycleCells& cells);
 
 // Cell means over seeds of each seed's cell means, with the variance of that mean from the
 // seed-to-seed spread pooled over a pad's bins, and never below what the seeds' own
-// cycle-to-cycle spread implies (with one seed that is all there is).  The packing variance is
-// the seed-to-seed spread less its cycle-to-cycle part.
+// cycle-to-cycle spread implies (with one seed that is all there is).  Each seed's difference
+// from the mean is split, pad by pad, into an offset, a swing scale and the rest; the packing
+// variances of the three are their seed-to-seed spreads less the cycle-to-cycle part.
 CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds);
 
 } // namespace beltsim::diagnosis

@@ -69,9 +69,14 @@ double chi2_survival(double x, double k)
 
 double f1_survival(double x, double nu)
 {
+  return f_survival(x, 1.0, nu);
+}
+
+double f_survival(double x, double d1, double d2)
+{
   if (x <= 0.0)
     return 1.0;
-  const double a = 0.5 * nu, b = 0.5, y = nu / (nu + x);
+  const double a = 0.5 * d2, b = 0.5 * d1, y = d2 / (d2 + d1 * x);
   const double p = y < (a + 1.0) / (a + b + 2.0) ? incomplete_beta_fraction(y, a, b)
                                                  : 1.0 - incomplete_beta_fraction(1.0 - y, b, a);
   return std::clamp(p, 0.0, 1.0);

@@ -1,5 +1,5 @@
 #pragma once
-// The two tail probabilities the diagnosis's tests refer to.
+// The tail probabilities the diagnosis's tests refer to.
 
 namespace beltsim::diagnosis {
 
@@ -9,5 +9,8 @@ double chi2_survival(double x, double k);
 // P(F(1, nu) > x) = P(|t_nu| > sqrt x): the regularised incomplete beta function
 // I_{nu/(nu+x)}(nu/2, 1/2).
 double f1_survival(double x, double nu);
+
+// P(F(d1, d2) > x) = I_{d2/(d2+d1 x)}(d2/2, d1/2).
+double f_survival(double x, double d1, double d2);
 
 } // namespace beltsim::diagnosis

@@ -13,7 +13,12 @@ std::vector<double> z_scores(const CellEstimate& recording, const CellEstimate& 
 {
   std::vector<double> z(recording.mean.size());
   for (std::size_t k = 0; k < z.size(); ++k) {
-    const double var = recording.variance[k] + simulation.variance[k] + simulation.packing[k];
+    double var = recording.variance[k] + simulation.variance[k] + simulation.packing[k];
+    const std::size_t pads = simulation.swing_packing.size(), n_phase = z.size() - pads;
+    if (pads > 0 && k < n_phase) {
+      const double a = simulation.swing_loading[k];
+      var += simulation.swing_packing[k / (n_phase / pads)] * a * a;
+    }
     z[k] = var > 0.0 ? (recording.mean[k] - simulation.mean[k]) / std::sqrt(var) : 0.0;
   }
   return z;

@@ -1,8 +1,8 @@
 #pragma once
 // The noise model of recording minus simulation as a whitening frame (docs/diagnosis.md,
 // step 2): each cell's own variance (the recording's cycle-to-cycle spread and the simulation's
-// seed-to-seed spread of the mean), the rig's packing as one offset shared by each pad's phase
-// bins, and the fitted parameters' directions projected out.
+// seed-to-seed spread of the mean), the rig's packing as an offset and a swing scale shared by
+// each pad's phase bins, and the fitted parameters' directions projected out.
 
 #include "diagnosis/cell_estimate.h"
 #include "diagnosis/score_test.h"

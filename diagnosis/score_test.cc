@@ -8,11 +8,24 @@ namespace beltsim::diagnosis {
 
 ProjectedFrame::ProjectedFrame(std::vector<double> sigma, std::vector<SharedError> shared,
                                const Eigen::MatrixXd& nuisance)
-    : sigma_(std::move(sigma)), shared_(std::move(shared))
+    : sigma_(std::move(sigma))
 {
   const Eigen::Index n = static_cast<Eigen::Index>(sigma_.size());
   if (nuisance.cols() > 0 && nuisance.rows() != n)
     throw std::invalid_argument("ProjectedFrame: nuisance rows differ from the cells");
+  for (const SharedError& g : shared) {
+    if (!g.loading.empty() && g.loading.size() != g.cells.size())
+      throw std::invalid_argument("ProjectedFrame: a loading per cell of the group is needed");
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    for (std::size_t k = 0; k < g.cells.size(); ++k)
+      b(static_cast<Eigen::Index>(g.cells[k])) =
+          (g.loading.empty() ? 1.0 : g.loading[k]) / sigma_[g.cells[k]];
+    b = shared_part(std::move(b));
+    const double b2 = b.squaredNorm();
+    if (g.variance <= 0.0 || b2 <= 0.0)
+      continue;
+    reflectors_.push_back({b / std::sqrt(b2), 1.0 - 1.0 / std::sqrt(1.0 + g.variance * b2)});
+  }
   Eigen::MatrixXd x = nuisance;
   for (Eigen::Index c = 0; c < x.cols(); ++c) {
     Eigen::VectorXd v = x.col(c);
@@ -44,8 +57,8 @@ Eigen::VectorXd ProjectedFrame::whiten(const std::vector<double>& cells) const
 
 Eigen::VectorXd ProjectedFrame::weights(const Eigen::VectorXd& v) const
 {
-  // W = B D^-1/2 with B symmetric, so W' v = D^-1/2 B v.
-  Eigen::VectorXd w = shared_part(v);
+  // W = B D^-1/2, so W' v = D^-1/2 B' v.
+  Eigen::VectorXd w = shared_part_transposed(v);
   for (Eigen::Index k = 0; k < w.size(); ++k)
     w(k) /= sigma_[k];
   return w;
@@ -53,19 +66,15 @@ Eigen::VectorXd ProjectedFrame::weights(const Eigen::VectorXd& v) const
 
 Eigen::VectorXd ProjectedFrame::shared_part(Eigen::VectorXd w) const
 {
-  for (const SharedError& g : shared_) {
-    double s = 0.0;
-    for (std::size_t k : g.cells)
-      s += 1.0 / (sigma_[k] * sigma_[k]);
-    if (g.variance <= 0.0 || s <= 0.0)
-      continue;
-    const double c = 1.0 - 1.0 / std::sqrt(1.0 + g.variance * s);
-    double along = 0.0; // u'w
-    for (std::size_t k : g.cells)
-      along += w(k) / sigma_[k] / std::sqrt(s);
-    for (std::size_t k : g.cells)
-      w(k) -= c * along / sigma_[k] / std::sqrt(s);
-  }
+  for (const Reflector& r : reflectors_)
+    w -= r.c * r.u.dot(w) * r.u;
+  return w;
+}
+
+Eigen::VectorXd ProjectedFrame::shared_part_transposed(Eigen::VectorXd w) const
+{
+  for (auto r = reflectors_.rbegin(); r != reflectors_.rend(); ++r)
+    w -= r->c * r->u.dot(w) * r->u;
   return w;
 }
 

@@ -11,26 +11,30 @@
 
 namespace beltsim::diagnosis {
 
-// Cells that share one error of variance `variance` [cell units^2]: the phase bins of a pad
-// share the rig's packing offset.
+// Cells that share one error of variance `variance`, entering cell k with weight loading[k]
+// (all ones if empty): a packing offsets each pad's phase bins alike (loading one, variance in
+// Pa^2) and scales its swing (loading the cycle shape about its mean [Pa], variance relative).
 struct SharedError
 {
   std::vector<std::size_t> cells;
   double variance = 0.0;
+  std::vector<double> loading; // per entry of `cells`; empty: 1
 };
 
 class ProjectedFrame
 {
 public:
   // `sigma`: each cell's own standard deviation; `shared`: errors common to groups of cells
-  // (disjoint groups); `nuisance`: one column per fitted parameter, in the cells' units per
+  // (groups may overlap); `nuisance`: one column per fitted parameter, in the cells' units per
   // unit of the parameter (may have no columns).
   ProjectedFrame(std::vector<double> sigma, std::vector<SharedError> shared,
                  const Eigen::MatrixXd& nuisance);
 
-  // W cells with W'W the inverse of the covariance diag(sigma^2) + sum v 1_g 1_g'.  Per group,
-  // by Sherman-Morrison: W = (I - c u u') D^-1/2, u = D^-1/2 1_g / |D^-1/2 1_g|,
-  // c = 1 - 1 / sqrt(1 + v 1_g' D^-1 1_g).
+  // W cells with W'W the inverse of the covariance D + sum_g v_g a_g a_g', D = diag(sigma^2).
+  // One shared error after the other, by Sherman-Morrison: W = B_n ... B_1 D^-1/2 with
+  // B_g = I - c_g u_g u_g', u_g the unit vector along b_g = B_(g-1) ... B_1 D^-1/2 a_g and
+  // c_g = 1 - 1 / sqrt(1 + v_g |b_g|^2): each B_g whitens its error in what the ones before
+  // left, and B_g b_g = b_g / sqrt(1 + v_g |b_g|^2).
   Eigen::VectorXd whiten(const std::vector<double>& cells) const;
   // W' v: what a whitened direction v weighs each cell with, v'W d = (W'v)'d.
   Eigen::VectorXd weights(const Eigen::VectorXd& v) const;
@@ -40,10 +44,16 @@ public:
   std::size_t degrees_of_freedom() const { return sigma_.size() - q_.cols(); }
 
 private:
-  Eigen::VectorXd shared_part(Eigen::VectorXd w) const; // (I - c u u') per group
+  struct Reflector // one B_g = I - c u u'
+  {
+    Eigen::VectorXd u;
+    double c = 0.0;
+  };
+  Eigen::VectorXd shared_part(Eigen::VectorXd w) const;            // B_n ... B_1 w
+  Eigen::VectorXd shared_part_transposed(Eigen::VectorXd w) const; // B_1 ... B_n w
 
   std::vector<double> sigma_;
-  std::vector<SharedError> shared_;
+  std::vector<Reflector> reflectors_;
   Eigen::MatrixXd q_; // orthonormal basis of the whitened nuisance columns
 };
 

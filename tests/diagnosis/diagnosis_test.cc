@@ -34,8 +34,10 @@ struct Case
   std::vector<PadTraces> sim;
   std::vector<std::unique_ptr<Mechanism>> library;
 
-  explicit Case(std::uint64_t seed)
+  explicit Case(std::uint64_t seed, const std::function<void(SyntheticRig&)>& set_up = {})
   {
+    if (set_up)
+      set_up(rig);
     std::mt19937_64 rng(seed);
     sim = rig.simulation(rng, seeds);
     const TraceContext context = trace_context(sim, rig.simulation_clock(), rig.stroke);
@@ -218,6 +220,22 @@ TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
     const Case c(1000 + draw);
     const Diagnosis d = c.run(recording_with(c.rig, nullptr, 0.0, 2000 + draw));
     none += d.mechanism == "none";
+  }
+  EXPECT_GE(none, 19);
+}
+
+// The rig's own packings differ by more than a sensor's noise: offsets of 10 % of the bottom
+// pads' level and swing scales of 13 %, as eight packings of the 10 mm rig did
+// (docs/diagnosis.md).  A recording of another such packing is no mismatch.
+TEST(NullControl, AnotherPackingOfTheRigsSpreadIsNoMismatch)
+{
+  int none = 0;
+  for (std::uint64_t draw = 0; draw < 20; ++draw) {
+    Case c(3000 + draw, [](SyntheticRig& rig) {
+      rig.packing = 90.0;
+      rig.swing_packing = 0.13;
+    });
+    none += c.run(recording_with(c.rig, nullptr, 0.0, 4000 + draw)).mechanism == "none";
   }
   EXPECT_GE(none, 19);
 }

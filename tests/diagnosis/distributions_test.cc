@@ -28,6 +28,11 @@ TEST(F1Survival, IsTheTwoSidedTailOfStudentsT)
   EXPECT_NEAR(f1_survival(3.106 * 3.106, 11.0), 0.01, 1e-4);
   // Large nu: the normal tail.
   EXPECT_NEAR(f1_survival(9.0, 1e6), std::erfc(3.0 / std::sqrt(2.0)), 1e-6);
+  // F tables (Abramowitz & Stegun 26.6): the upper 5 % point of F(8, 120) is 2.02, of F(4, 10)
+  // 3.48; F(2, d2) has the closed form (1 + 2x/d2)^(-d2/2).
+  EXPECT_NEAR(f_survival(2.02, 8.0, 120.0), 0.05, 5e-4);
+  EXPECT_NEAR(f_survival(3.48, 4.0, 10.0), 0.05, 5e-4);
+  EXPECT_NEAR(f_survival(1.7, 2.0, 9.0), std::pow(1.0 + 2.0 * 1.7 / 9.0, -4.5), 1e-12);
 }
 
 } // namespace

@@ -38,7 +38,7 @@ TEST(ProjectedFrame, WhitensASharedErrorToTheIdentity)
 {
   // Covariance diag(1, 4, 9) + 2 * 1 1' on cells 0-2 and 5 on cell 3 alone: W Sigma W' = I.
   const std::vector<double> sigma = {1.0, 2.0, 3.0, 1.5};
-  const ProjectedFrame frame(sigma, {{{0, 1, 2}, 2.0}}, Eigen::MatrixXd(4, 0));
+  const ProjectedFrame frame(sigma, {{{0, 1, 2}, 2.0, {}}}, Eigen::MatrixXd(4, 0));
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(4, 4);
   for (int i = 0; i < 4; ++i)
     cov(i, i) = sigma[i] * sigma[i];
@@ -51,6 +51,39 @@ TEST(ProjectedFrame, WhitensASharedErrorToTheIdentity)
   }
   const Eigen::MatrixXd identity = w * cov * w.transpose();
   EXPECT_LT((identity - Eigen::MatrixXd::Identity(4, 4)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(ProjectedFrame, WhitensOverlappingLoadedErrorsToTheIdentity)
+{
+  // A pad's level (loading 1) and swing (loading a) on the same cells 0-3, and a level on cells
+  // 3-4: W Sigma W' = I and the weights W'v agree with the transpose of W.
+  const std::vector<double> sigma = {1.0, 2.0, 3.0, 1.5, 0.5};
+  const std::vector<double> a = {2.0, -1.0, -3.0, 2.0};
+  const ProjectedFrame frame(sigma,
+                             {{{0, 1, 2, 3}, 2.0, {}}, {{0, 1, 2, 3}, 0.7, a}, {{3, 4}, 1.3, {}}},
+                             Eigen::MatrixXd(5, 0));
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(5, 5);
+  for (int i = 0; i < 5; ++i)
+    cov(i, i) = sigma[i] * sigma[i];
+  Eigen::VectorXd la = Eigen::VectorXd::Zero(5), one = Eigen::VectorXd::Zero(5),
+                  tail = Eigen::VectorXd::Zero(5);
+  for (int i = 0; i < 4; ++i) {
+    la(i) = a[i];
+    one(i) = 1.0;
+  }
+  tail(3) = tail(4) = 1.0;
+  cov += 2.0 * one * one.transpose() + 0.7 * la * la.transpose() + 1.3 * tail * tail.transpose();
+  Eigen::MatrixXd w(5, 5);
+  for (int j = 0; j < 5; ++j) {
+    std::vector<double> e(5, 0.0);
+    e[j] = 1.0;
+    w.col(j) = frame.whiten(e);
+  }
+  EXPECT_LT((w * cov * w.transpose() - Eigen::MatrixXd::Identity(5, 5)).cwiseAbs().maxCoeff(),
+            1e-12);
+  Eigen::VectorXd v(5);
+  v << 0.3, -1.0, 2.0, 0.5, 1.5;
+  EXPECT_LT((frame.weights(v) - w.transpose() * v).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(SignatureCosine, IsOneForParallelAndZeroForOrthogonal)
