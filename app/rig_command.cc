@@ -1,6 +1,7 @@
 #include "app/rig_command.h"
 
 #include "app/input_error.h"
+#include "app/parameters/fill_parameters.h"
 #include "dem/sensors/contact_monitor.h"
 #include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
@@ -71,8 +72,10 @@ void RigCommand::parse_parameters(dealii::ParameterHandler& prm)
   snapshots_.parse(prm);
   rig_.parse(prm, trough_, pads_.length);
   rig_.settings.fill.seed = dem_.seed;
-  dem_.check_time_step(materials(),
-                       dem::make_size_distribution(material_.size_distribution)->min_diameter());
+  dem_.check_time_step(
+      materials(), FillParameters::smallest_diameter(
+                       rig_.settings.fill,
+                       dem::make_size_distribution(material_.size_distribution)->min_diameter()));
   try {
     kh_ = kh_pressures(material_.bulk_density);
   } catch (const std::invalid_argument& error) {

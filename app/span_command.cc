@@ -123,7 +123,8 @@ void SpanCommand::parse_parameters(dealii::ParameterHandler& prm)
   if (t.length * coupling_.spans < 4.0 * d)
     throw InputError("span/idler spacing: " + std::to_string(t.length) +
                      " m is too short for the DEM's periodic box (at least 4 particle diameters)");
-  dem_.check_time_step(materials(), sizes->min_diameter());
+  dem_.check_time_step(materials(),
+                       FillParameters::smallest_diameter(fill_, sizes->min_diameter()));
 }
 
 dem::MaterialTable SpanCommand::materials() const

@@ -10,6 +10,7 @@ beltsim_plain_library(beltsim_dem SOURCES
   materials/material_table.cc
   neighbour/linked_cells.cc
   neighbour/verlet_list.cc
+  particles/lammps_dump.cc
   particles/lattice_insertion.cc
   particles/particle_store.cc
   particles/random_insertion.cc

@@ -42,6 +42,9 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
     };
     generated = dem::lattice_insertion({0.0, -y_top, 0.0}, {t.length, y_top, z_top}, sizes,
                                        std::numeric_limits<std::size_t>::max(), rng, inside);
+  } else if (s.method == FillMethod::given) {
+    for (const auto& q : s.given)
+      generated.push_back({q.x, q.radius});
   } else {
     // Clear of the end walls; above the sides' tops the column keeps the trough's width.
     const auto inside = [&](const dem::Vec3& x, double r) {
@@ -51,8 +54,13 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
     generated = dem::random_insertion({0.0, -y_top, 0.0}, {t.length, y_top, s.pour_height}, sizes,
                                       s.pour_fraction, rng, inside);
   }
-  for (const auto& q : generated)
-    dem.add_particle(q.x, q.radius, material);
+  for (std::size_t k = 0; k < generated.size(); ++k) {
+    const std::size_t before = p.n_owned();
+    dem.add_particle(generated[k].x, generated[k].radius, material);
+    // Under a domain decomposition only the owning rank adds it.
+    if (s.method == FillMethod::given && p.n_owned() > before)
+      p.v[before] = s.given[k].v;
+  }
   report.generated = p.n_owned();
 
   // 2. Settle (the rig: with its sides at β₀).

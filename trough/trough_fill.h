@@ -3,6 +3,7 @@
 // shape the surface to the surcharge angle with the material edge L up each wing, settle again.
 // The rig and the coupled span both fill this way, so it lives with the trough, not in a scene.
 
+#include "dem/particles/lammps_dump.h"
 #include "dem/particles/size_distribution.h"
 #include "dem/system/dem_system.h"
 #include "trough/trough_section.h"
@@ -15,7 +16,8 @@ namespace beltsim::trough {
 enum class FillMethod
 {
   lattice, // jittered cubic lattice below overfill × the target surface
-  pour     // random non-overlapping positions up to pour_height, as LIGGGHTS's insert/pack
+  pour,    // random non-overlapping positions up to pour_height, as LIGGGHTS's insert/pack
+  given    // the particles of `given` with their velocities (a LIGGGHTS packing), then settled
 };
 
 struct FillSettings
@@ -30,6 +32,8 @@ struct FillSettings
   double pour_fraction = 0.4; // [-]
   double settle_time = 0.5;   // [s] first settling
   double resettle_time = 0.3; // [s] settling after shaping
+  // Given: positions in the trough's frame [m], radii [m] and velocities [m/s].
+  std::vector<dem::DumpParticle> given;
   std::uint64_t seed = 1;
 };
 

@@ -13,6 +13,9 @@ struct FillParameters
   static void declare(dealii::ParameterHandler& prm);
   /// The fill settings; the seed is the DEM's (`dem/seed`), set by the caller.
   static trough::FillSettings parse(dealii::ParameterHandler& prm);
+  /// The smallest diameter the fill will hold, for the time-step check: the given particles'
+  /// with method = dump, else the size distribution's `distribution_min`.
+  static double smallest_diameter(const trough::FillSettings& fill, double distribution_min);
 };
 
 } // namespace beltsim::app

@@ -3,6 +3,7 @@ set(dem_tests
   core/adaptive_partition
   particles/size_distribution
   particles/random_insertion
+  particles/lammps_dump
   contact/restitution
   contact/hertz_mindlin
   contact/linear_spring_dashpot

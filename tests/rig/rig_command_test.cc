@@ -1,6 +1,7 @@
 // `beltsim rig` input validation: bad values exit 2 before anything runs, naming the parameter.
 #include "tests/app/run_beltsim.h"
 
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace beltsim::test {
@@ -27,6 +28,22 @@ TEST(RigCommand, RejectsBadInputNamingTheParameter)
   expect_bad_input("threads=-1", "threads");
   expect_bad_input("fill/method=sprinkle", "fill/method");
   expect_bad_input("restart/checkpoint interval=-1", "restart/checkpoint interval");
+}
+
+TEST(RigCommand, AMalformedDumpFillNamesTheFileTheLineAndWhatWasExpected)
+{
+  const std::string dir = fresh_directory("rig_bad_dump");
+  const std::string bad = dir + "/bad.dump", missing = dir + "/missing.dump";
+  std::ofstream(bad) << "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n"
+                        "0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.1 0.2 x 0.005\n";
+  for (const auto& [file, named] :
+       {std::pair{bad, bad + ":10: expected a number in column 'z', got 'x'"},
+        std::pair{missing, missing + ": cannot open the file"}}) {
+    const ProcessResult r = run_beltsim(
+        rig_case + "--check --set fill/method=dump --set \"fill/dump file=" + file + "\"");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("fill/dump file: " + named), std::string::npos) << r.err;
+  }
 }
 
 TEST(RigCommand, HelpListsTheRigParametersWithUnits)

@@ -135,3 +135,122 @@ TEST(WallContacts, ResultsDoNotDependOnTheThreadsOrOnHowTheParticlesAreShared)
 }
 
 } // namespace beltsim::dem
+
+namespace beltsim::dem {
+namespace {
+
+// The rig's junction: a horizontal base (y < 0, normal +z) meets a side rising at 35° (y > 0)
+// along the x axis, an included angle of 145°.  Each face is two squares along x, split
+// diagonally, so that the sphere at x = 0 also sits on the edges between coplanar triangles.
+const double side_angle = 35.0 * std::numbers::pi / 180.0;
+const Vec3 base_normal = Vec3::UnitZ();
+const Vec3 side_normal(0.0, -std::sin(side_angle), std::cos(side_angle));
+const Vec3 up_side(0.0, std::cos(side_angle), std::sin(side_angle));
+
+// The vertices of a face: its junction row (y = z = 0) and its far row, three along x each.
+std::vector<Vec3> face(const Vec3& away)
+{
+  std::vector<Vec3> v;
+  for (const double along : {0.0, 0.04})
+    for (const double x : {-0.02, 0.0, 0.02})
+      v.push_back(Vec3(x, 0, 0) + along * away);
+  return v;
+}
+
+// Two squares between rows a (3 vertices from a0) and b, wound so that the normal is `normal`.
+void add_squares(std::vector<std::array<int, 3>>& t, int a0, int b0, bool flip)
+{
+  for (int i = 0; i < 2; ++i) {
+    const int a = a0 + i, b = b0 + i;
+    if (flip) {
+      t.push_back({a, b + 1, a + 1});
+      t.push_back({a, b, b + 1});
+    } else {
+      t.push_back({a, a + 1, b + 1});
+      t.push_back({a, b + 1, b});
+    }
+  }
+}
+
+// The fold as two meshes (base, side; LIGGGHTS's rig) or as one sharing the junction edge
+// (beltsim's rig); the base's triangles come first in either.
+std::vector<TriangleMesh> fold(bool one_mesh)
+{
+  std::vector<Vec3> base = face(-Vec3::UnitY()), side = face(up_side);
+  std::vector<std::array<int, 3>> tb, ts;
+  add_squares(tb, 0, 3, true);
+  add_squares(ts, 0, 3, false);
+  std::vector<TriangleMesh> out;
+  if (!one_mesh) {
+    out.emplace_back(base, tb, 0);
+    out.emplace_back(side, ts, 0);
+    return out;
+  }
+  // One mesh: the side's junction row is the base's.
+  std::vector<Vec3> v = base;
+  v.insert(v.end(), side.begin() + 3, side.end());
+  for (auto t : ts) {
+    for (int& k : t)
+      k = k < 3 ? k : k + 3;
+    tb.push_back(t);
+  }
+  out.emplace_back(v, tb, 0);
+  return out;
+}
+
+struct FoldForces
+{
+  double base = 0.0, side = 0.0; // compressive normal force on each face [N]
+  int contacts = 0, off_normal = 0;
+};
+
+// A frictionless sphere of radius r pressed into the fold by the body force
+// -(a base_normal + b side_normal) per unit mass, run until it rests.
+FoldForces press_into_fold(bool one_mesh, double a, double b, double r = 5e-3)
+{
+  DemSettings s = test::quiet_settings(1e-6);
+  s.gravity = -(a * base_normal + b * side_normal);
+  s.integrate_rotation = false;
+  // e = 0.1: the statics do not depend on it, and the two-contact vibration dies out sooner.
+  DemSystem dem(s, test::single_material(test::pair_properties(0.1, 0.0)));
+  std::vector<int> walls;
+  for (TriangleMesh& m : fold(one_mesh))
+    walls.push_back(dem.walls().add_mesh(std::move(m)));
+  // Touching both faces: c.n_b = c.n_s = r.
+  dem.add_particle(r / (1.0 + std::cos(side_angle)) * (base_normal + side_normal), r, 0);
+  dem.run(100000); // 0.1 s: 400 contact periods at the light load
+  FoldForces f;
+  dem.wall_contacts().for_each([&](const WallContactRecord& c) {
+    const bool on_base = one_mesh ? c.triangle < 4 : c.wall == walls[0];
+    const Vec3& n = on_base ? base_normal : side_normal;
+    (on_base ? f.base : f.side) += c.normal_force;
+    f.off_normal += (c.normal - n).norm() > 1e-12;
+    ++f.contacts;
+  });
+  return f;
+}
+
+} // namespace
+
+TEST(WallContacts, ASphereInTheRigsFoldCarriesTheStaticsOfItsLoadOnEitherMeshTopology)
+{
+  // Statics: the wall forces balance the load m (a n_b + b n_s), so the base carries m a and
+  // the side m b exactly, whatever the stiffness; a face contact's normal is the face normal.
+  // What remains is the decayed vibration (measured: 1e-11 relative after 0.1 s): 1e-9.  The light
+  // load (overlap 5 um) leaves the sphere 0.05 r from the junction line, the heavy one (0.47 mm
+  // overlap, 0.09 r) inside its radius: still two face contacts, no edge contact at the concave
+  // junction, and the coplanar triangles under each contact point count once.
+  const double m = 2590.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-3, 3);
+  for (const double g : {9.81, 2000 * 9.81})
+    for (const bool one_mesh : {false, true}) {
+      const FoldForces f = press_into_fold(one_mesh, 2.0 * g, g);
+      const std::string label = std::string(one_mesh ? "one mesh" : "two meshes") + ", load " +
+                                std::to_string(g / 9.81) + " g";
+      EXPECT_EQ(f.contacts, 2) << label;
+      EXPECT_EQ(f.off_normal, 0) << label;
+      EXPECT_NEAR(f.base, 2.0 * m * g, 1e-9 * 2.0 * m * g) << label;
+      EXPECT_NEAR(f.side, m * g, 1e-9 * m * g) << label;
+    }
+}
+
+} // namespace beltsim::dem
