@@ -15,13 +15,13 @@ Edits OUTDIR/in.rig in place (run make_rig.py into a scratch directory first):
 - --from-dump: instead of the fill and settling, the particles of a packing.dump written by
   an earlier run (d and density as in in.rig), without their contact history, as beltsim's
   `fill/method = dump` starts;
-- every 1 ms from then on it dumps each particle-mesh contact (mesh, triangle, particle, force,
-  contact point) to contacts.txt, so that strips are binned by contact point in either topology.
+- every 1 ms from then on it dumps each particle-mesh contact (mesh, triangle, particle, force)
+  to contacts.txt, so that the strips are measured alike in either topology.
 
   liggghts_junction.py --profile OUTDIR [--static SECONDS] [--f 2.5]
 
-prints JSON: the 5 mm strip pressures of both sides (mean of left and right) in the last 0.1 s of
-the static hold, and in the open (phase 0.70-0.80) and closed (0.20-0.30) windows of the
+prints JSON: the 5 mm strip pressures of both sides (mean of left and right) in the static hold
+at 0.08-0.12 s (static_early) and 0.28-0.32 s (static) after its start, and in the open (phase 0.70-0.80) and closed (0.20-0.30) windows of the
 oscillation without its first cycle, as analyse.py."""
 import json
 import math
@@ -29,7 +29,7 @@ import os
 import re
 import sys
 
-BASE_HALF, BETA, LENGTH, STRIP, WING = 0.11, math.radians(35), 0.065, 0.005, 0.19
+BETA, LENGTH, STRIP, WING = math.radians(35), 0.065, 0.005, 0.19
 
 
 def args():
@@ -86,7 +86,8 @@ def instrument(o):
                 line = line.replace(" ${wL00}", "").replace(" ${wR00}", "")
                 line = line.replace(" wL00", "").replace(" wR00", "")
         if line.startswith("fix ew0"):
-            out.append("compute cw all wall/gran/local id force contactPoint")
+            # contactPoint is not filled in by Debian's LIGGGHTS 3.8: strips go by mesh and triangle.
+            out.append("compute cw all wall/gran/local id force")
         out.append(line)
         if line.startswith("run "):
             runs += 1
@@ -99,8 +100,7 @@ def instrument(o):
 
 def hold(o, dt):
     """The contact dump from now on, and the sides held still for o["static"] seconds."""
-    return ["dump dc all local %d contacts.txt c_cw[1] c_cw[2] c_cw[3] c_cw[4] c_cw[5] c_cw[6] "
-            "c_cw[7] c_cw[8] c_cw[9]" % round(1e-3 / dt), "run %d" % round(o["static"] / dt)]
+    return ["dump dc all local %d contacts.txt c_cw[1] c_cw[2] c_cw[3] c_cw[4] c_cw[5] c_cw[6]" % round(1e-3 / dt), "run %d" % round(o["static"] / dt)]
 
 
 def dump_start(path, lines):
@@ -111,13 +111,18 @@ def dump_start(path, lines):
             "set group all density %s" % density, "reset_timestep 0"]
 
 
-def side_strip(px, pz):
-    """Strip index and nominal inward normal (x, z) of a side contact point, None on the base."""
-    if pz < 1e-5 or abs(px) < BASE_HALF:
-        return None
-    s = math.hypot(abs(px) - BASE_HALF, pz)
-    sgn = -1 if px < 0 else 1
-    return int(s / STRIP), (-sgn * math.sin(BETA), math.cos(BETA))
+def strip_of(meshes):
+    """(mesh id, triangle) -> (strip, side sign) of a side contact, None on the base.  The mesh
+    id is the position in fix wall/gran's list; the merged corner mesh holds the base's two
+    triangles, then wL00's, then wR00's (corner.stl)."""
+    merged = "wL00" not in meshes
+
+    def lookup(mesh, tri):
+        name = meshes[mesh]
+        if name == "base":
+            return (0, -1 if tri < 4 else 1) if merged and tri >= 2 else None
+        return int(name[2:]), -1 if name[1] == "L" else 1
+    return lookup
 
 
 def profile(o):
@@ -127,6 +132,8 @@ def profile(o):
         if l.startswith("timestep"):
             dt = float(l.split()[1])
     nstrip = int(round(WING / STRIP))
+    walls = next(l for l in open(os.path.join(d, "in.rig")) if l.startswith("fix walls"))
+    lookup = strip_of(walls.split(" meshes ")[1].split())
     frames = {}  # step -> per-strip force summed over both sides
     with open(os.path.join(d, "contacts.txt")) as h:
         step = None
@@ -138,14 +145,15 @@ def profile(o):
             if line.startswith("ITEM") or step is None:
                 continue
             v = line.split()
-            if len(v) != 9:
+            if len(v) < 6:  # the box bounds
                 continue
-            hit = side_strip(float(v[6]), float(v[8]))
-            if hit is None or hit[0] >= nstrip:
+            hit = lookup(int(float(v[0])), int(float(v[1])))
+            if hit is None:
                 continue
-            k, n = hit
-            # the force on the particle; the wall takes its reaction, pressed outwards
-            frames[step][k] += float(v[3]) * n[0] + float(v[5]) * n[1]
+            k, sgn = hit
+            # The force on the particle along the side's nominal inward normal (-sgn sin b, cos b):
+            # the compressive force on the strip.
+            frames[step][k] += -sgn * math.sin(BETA) * float(v[3]) + math.cos(BETA) * float(v[5])
     steps = sorted(frames)
     t0 = steps[0] * dt
     hold_end = t0 + o["static"]
@@ -153,16 +161,21 @@ def profile(o):
 
     def mean(sel):
         rows = [frames[s] for s in steps if sel(s * dt)]
+        if not rows:  # the run has not got there (yet)
+            return None, 0
         return [round(sum(r[k] for r in rows) / len(rows) / area, 1) for k in range(26)], len(rows)
 
     def phase(t):
         return ((t - hold_end) * o["f"]) % 1.0
 
     osc = lambda t: t - hold_end >= 1.0 / o["f"] - 1e-9
-    static, ns = mean(lambda t: hold_end - 0.1 - 1e-9 <= t < hold_end - 1e-9)
+    # The hold in beltsim's windows of a first cycle at stroke 0 (0.08-0.12 s and 0.28-0.32 s).
+    hold = lambda lo, hi: lambda t: lo <= (t - t0) * o["f"] < hi and t < hold_end
+    static_early, _ = mean(hold(0.20, 0.30))
+    static, ns = mean(hold(0.70, 0.80))
     opened, no = mean(lambda t: osc(t) and 0.70 <= phase(t) < 0.80)
     closed, nc = mean(lambda t: osc(t) and 0.20 <= phase(t) < 0.30)
-    print(json.dumps({"strip_m": STRIP, "static_5mm_Pa": static, "open_5mm_Pa": opened,
+    print(json.dumps({"strip_m": STRIP, "static_5mm_Pa": static, "static_early_5mm_Pa": static_early, "open_5mm_Pa": opened,
                       "closed_5mm_Pa": closed, "samples": [ns, no, nc]}))
 
 

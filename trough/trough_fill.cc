@@ -3,6 +3,7 @@
 #include "dem/particles/lattice_insertion.h"
 #include "dem/particles/random_insertion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -76,8 +77,9 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
     }
   dem.request_rebuild();
 
-  // 4. Settle again.
-  advance(std::lround(s.resettle_time / dt));
+  // 4. Settle again: at least one step, which drops the particles shaped off (a given packing
+  //    started as it is has no settling).
+  advance(std::max(1L, std::lround(s.resettle_time / dt)));
   return finish();
 }
 
