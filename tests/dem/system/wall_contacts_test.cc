@@ -236,10 +236,10 @@ TEST(WallContacts, ASphereInTheRigsFoldCarriesTheStaticsOfItsLoadOnEitherMeshTop
 {
   // Statics: the wall forces balance the load m (a n_b + b n_s), so the base carries m a and
   // the side m b exactly, whatever the stiffness; a face contact's normal is the face normal.
-  // What remains is the decayed vibration (measured: 1e-11 relative after 0.1 s): 1e-9.  The light
-  // load (overlap 5 um) leaves the sphere 0.05 r from the junction line, the heavy one (0.47 mm
-  // overlap, 0.09 r) inside its radius: still two face contacts, no edge contact at the concave
-  // junction, and the coplanar triangles under each contact point count once.
+  // What remains is the decayed vibration (measured: 1e-11 relative after 0.1 s): 1e-9.  The
+  // light load (overlaps 3-5 um) keeps the junction line 0.05 r outside the sphere, the heavy
+  // one (0.47 and 0.75 mm) puts it 0.07 r inside: still two face contacts, no edge contact at the
+  // concave junction, and the coplanar triangles under each contact point count once.
   const double m = 2590.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-3, 3);
   for (const double g : {9.81, 2000 * 9.81})
     for (const bool one_mesh : {false, true}) {
