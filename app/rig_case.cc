@@ -2,6 +2,7 @@
 
 #include "analysis/series.h"
 #include "app/input_error.h"
+#include "app/parameters/fill_parameters.h"
 #include "dem/system/interrupt.h"
 #include "recordings/pad_names.h"
 #include "rig/rig_simulation.h"
@@ -35,8 +36,10 @@ void RigCase::parse(dealii::ParameterHandler& prm)
   dem.parse(prm);
   rig.parse(prm, trough, pads.length);
   rig.settings.fill.seed = dem.seed;
-  dem.check_time_step(rig_materials(material),
-                      dem::make_size_distribution(material.size_distribution)->min_diameter());
+  dem.check_time_step(
+      rig_materials(material),
+      FillParameters::smallest_diameter(
+          rig.settings.fill, dem::make_size_distribution(material.size_distribution)->min_diameter()));
 }
 
 void RigCase::require_fill() const
