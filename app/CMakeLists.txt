@@ -26,7 +26,8 @@ add_library(beltsim_app STATIC
   shear_command.cc
   span_command.cc
   synth_command.cc
-  theory_command.cc)
+  theory_command.cc
+  world_decomposition.cc)
 target_link_libraries(beltsim_app beltsim_fem beltsim_theory beltsim_dem beltsim_dem_mpi beltsim_rig beltsim_calibration beltsim_coupling beltsim_diagnosis beltsim_recordings beltsim_output nlohmann_json::nlohmann_json)
 beltsim_dealii_target(beltsim_app)
 

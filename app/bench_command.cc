@@ -3,7 +3,7 @@
 #include "app/case_parameters.h"
 #include "app/input_error.h"
 #include "app/parameters/dem_parameters.h"
-#include "dem/mpi/slab_decomposition.h"
+#include "app/world_decomposition.h"
 #include "output/atomic_file.h"
 
 #include <cstdio>
@@ -35,11 +35,7 @@ void BenchCommand::parse_parameters(dealii::ParameterHandler& prm)
 nlohmann::json BenchCommand::run(const RunContext& context)
 {
   dem::BoxBenchmarkSettings settings = settings_;
-  if (context.ranks > 1)
-    settings.make_decomposition = [](double x_lower, double x_upper, bool periodic) {
-      return std::make_unique<dem::mpi::SlabDecomposition>(MPI_COMM_WORLD, x_lower, x_upper,
-                                                           periodic);
-    };
+  settings.make_decomposition = world_decomposition(context);
   const bool report = context.rank == 0;
   const dem::BoxBenchmarkResult r = dem::run_box_benchmark(settings, report ? &std::cerr : nullptr);
   nlohmann::json summary = {{"case", "box"},

@@ -3,6 +3,7 @@
 #include "app/case_parameters.h"
 #include "app/command_registry.h"
 #include "app/input_error.h"
+#include "dem/system/domain_decomposition.h"
 #include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
 
@@ -108,15 +109,27 @@ std::filesystem::path make_output_dir(const Arguments& args)
   return dir;
 }
 
-// Rank 0 makes the output directory and tells the other ranks its name.
+// Rank 0 makes the output directory and tells the other ranks its name, or why it could not:
+// then every rank fails alike instead of the others waiting for a name that never comes.
 std::filesystem::path shared_output_dir(const Arguments& args, int rank)
 {
-  std::string dir = rank == 0 ? make_output_dir(args).string() : std::string();
-  long length = static_cast<long>(dir.size());
-  MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  dir.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(dir.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
-  return dir;
+  std::string text;
+  long failed = 0;
+  if (rank == 0) {
+    try {
+      text = make_output_dir(args).string();
+    } catch (const InputError& error) {
+      text = error.what();
+      failed = 1;
+    }
+  }
+  long header[2] = {failed, static_cast<long>(text.size())};
+  MPI_Bcast(header, 2, MPI_LONG, 0, MPI_COMM_WORLD);
+  text.resize(static_cast<std::size_t>(header[1]));
+  MPI_Bcast(text.data(), static_cast<int>(header[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (header[0] != 0)
+    throw InputError(text);
+  return text;
 }
 
 void print_general_help(const std::vector<std::unique_ptr<Command>>& commands)
@@ -190,7 +203,8 @@ int run(const std::vector<std::string>& argv)
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   if (ranks > 1 && !command->runs_on_ranks())
     throw InputError("beltsim " + command->name() + " runs on one MPI rank, not " +
-                     std::to_string(ranks) + " (on ranks: beltsim bench)");
+                     std::to_string(ranks) + " (on ranks: beltsim bench, beltsim rig)");
+  command->check_ranks(ranks);
 
   // Only now, with the input known good, is anything written, by rank 0 alone.
   const RunContext context{shared_output_dir(args, rank), rank, ranks};
@@ -215,6 +229,9 @@ int run_cli(int argc, char** argv)
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const InputError& error) {
+    std::cerr << "beltsim: bad input: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const dem::TooManyRanks& error) {
     std::cerr << "beltsim: bad input: " << error.what() << "\n";
     return exit_bad_input;
   } catch (const std::exception& error) {

@@ -1,6 +1,7 @@
 #include "app/rig_command.h"
 
 #include "app/input_error.h"
+#include "app/world_decomposition.h"
 #include "dem/sensors/contact_monitor.h"
 #include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
@@ -94,31 +95,47 @@ theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
       pads_.length);
 }
 
+void RigCommand::check_ranks(int ranks) const
+{
+  if (ranks > 1 && (!rig_.restart_file.empty() || rig_.checkpoint_cycles > 0))
+    throw InputError("restart/file, restart/checkpoint interval: restart files are written and "
+                     "read on one MPI rank only, not " +
+                     std::to_string(ranks) + " (leave both empty / 0 on ranks)");
+}
+
 nlohmann::json RigCommand::run(const RunContext& context)
 {
   // Held to the end: Ctrl-C stops the simulation, never the writing of what it measured.
   dem::InterruptGuard interrupt;
-  simulate(context);
-  const Summary summary = summarise();
-  report(summary);
-  write(context, summary);
+  std::ostream quiet(nullptr); // discards: only rank 0 prints
+  simulate(context, context.rank == 0 ? std::cerr : quiet);
+  const Summary summary = summarise(context);
+  if (context.rank == 0) {
+    report(summary);
+    write(context, summary);
+  }
   return summary.json;
 }
 
-void RigCommand::simulate(const RunContext& context)
+void RigCommand::simulate(const RunContext& context, std::ostream& log)
 {
   threads_ = dem_.apply_threads();
   sizes_ = dem::make_size_distribution(material_.size_distribution);
   sim_ = std::make_unique<rig::RigSimulation>(rig_.settings, dem_.settings, materials(), *sizes_,
-                                              rig_.make_motion(), &std::cerr);
+                                              rig_.make_motion(), &log);
   rig::RigSimulation& sim = *sim_;
+  sim.distribute(world_decomposition(context));
   if (snapshots_.snapshot_interval > 0.0)
     sim.dem().add_sensor(
         std::make_unique<output::DemSnapshots>(context.output_dir, snapshots_.snapshot_interval));
   monitor_ =
       &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
-  std::cerr << "rig: " << material_.name << ", " << threads_ << " threads\n";
-  const auto write_restart = [this, dir = context.output_dir] {
+  log << "rig: " << material_.name << ", " << context.ranks << " ranks x " << threads_
+      << " threads\n";
+  // On ranks each holds only its slab's particles; restart files are serial (check_ranks).
+  const auto write_restart = [this, dir = context.output_dir, serial = context.ranks == 1] {
+    if (!serial)
+      return;
     std::ostringstream state(std::ios::binary);
     sim_->write_restart(state);
     output::write_file_atomically(dir / "restart.bin", state.str());
@@ -131,28 +148,32 @@ void RigCommand::simulate(const RunContext& context)
     if (!in)
       throw InputError("restart/file: cannot open '" + rig_.restart_file + "'");
     sim.read_restart(in);
-    std::cerr << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
-              << " s, cycle " << sim.cycles_run() << "\n";
+    log << "rig: continuing from " << rig_.restart_file << " at t = " << sim.dem().time()
+        << " s, cycle " << sim.cycles_run() << "\n";
   }
   const trough::FillReport& fill = sim.fill_report();
-  std::cerr << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
-            << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
-            << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
-            << fill.kinetic_energy << " J, " << sim.fill_seconds() << " s\n";
+  log << "rig: fill " << fill.particles << " particles (" << fill.generated << " generated, "
+      << fill.removed_by_shaping << " shaped off, " << fill.lost << " spilled), " << fill.mass
+      << " kg, bulk density " << fill.bulk_density << " kg/m^3, kinetic energy "
+      << fill.kinetic_energy << " J, " << sim.fill_seconds() << " s\n";
   sim.set_checkpoint(rig_.checkpoint_cycles, write_restart);
   cycles_before_ = sim.cycles_run();
   finished_ = filled && sim.oscillate();
   if (!finished_)
-    std::cerr << "rig: interrupted; writing what was measured and restart.bin\n";
+    log << "rig: interrupted; writing what was measured"
+        << (context.ranks == 1 ? " and restart.bin\n" : "\n");
   write_restart(); // to continue or extend the run (restart/file)
   if (!filled)
     throw std::runtime_error("rig: interrupted while filling; restart.bin holds the DEM state, "
                              "but a fill cannot be continued");
 }
 
-RigCommand::Summary RigCommand::summarise() const
+RigCommand::Summary RigCommand::summarise(const RunContext& context) const
 {
   rig::RigSimulation& sim = *sim_;
+  const dem::DemSystem::Totals totals = sim.dem().totals_over_ranks();
+  const double dropped =
+      sim.dem().sum_over_ranks(static_cast<double>(sim.dem().wall_contacts_dropped()));
   const trough::FillReport& fill = sim.fill_report();
   Summary out{rig::analyse_rig(recording(sim)), kh_pressures(fill.bulk_density), {}, {}};
   const rig::RigResults& results = out.results;
@@ -186,9 +207,9 @@ RigCommand::Summary RigCommand::summarise() const
       {"particles_spilled", fill.lost},
       // Left the rig's box in the fill or the oscillation (never lost silently); the DEM counts
       // the particles shaped off the fill as removed too.
-      {"particles_lost", sim.dem().removed_particles() - fill.removed_by_shaping},
-      {"particles_at_end", sim.dem().particles().n_owned()},
-      {"wall_contacts_dropped", sim.dem().wall_contacts_dropped()},
+      {"particles_lost", totals.removed - fill.removed_by_shaping},
+      {"particles_at_end", totals.particles},
+      {"wall_contacts_dropped", static_cast<std::size_t>(dropped)},
       {"cycles_used", results.cycles_used},
       {"cycles_run", sim.cycles_run()},
       {"restarted_from", rig_.restart_file},
@@ -213,7 +234,7 @@ RigCommand::Summary RigCommand::summarise() const
       {"pads", pads},
       {"findings", findings},
       {"threads", threads_},
-      {"ranks", 1}, // the rig runs on one MPI rank (Command::runs_on_ranks)
+      {"ranks", context.ranks},
       {"fill_seconds", sim.fill_seconds()},
       {"seconds_per_cycle", cycle_seconds},
   };

@@ -30,6 +30,8 @@ public:
   void declare_parameters(dealii::ParameterHandler& prm) const override;
   void parse_parameters(dealii::ParameterHandler& prm) override;
   nlohmann::json run(const RunContext& context) override;
+  bool runs_on_ranks() const override { return true; }
+  void check_ranks(int ranks) const override;
 
 private:
   // What summarise() makes of the run: the reduced measurements, the Krause-Hettler pressures at
@@ -43,9 +45,10 @@ private:
   };
 
   // The steps of run(), in order; each uses what the one before left.
-  void simulate(const RunContext& context);  // fill or restart, oscillate, checkpoints
-  Summary summarise() const;                 // analysis, results and the JSON summary
-  void report(const Summary& summary) const; // the table on stdout
+  // fill or restart, oscillate, checkpoints; `log` is std::cerr on rank 0, silent elsewhere
+  void simulate(const RunContext& context, std::ostream& log);
+  Summary summarise(const RunContext& context) const; // analysis, results and the JSON summary
+  void report(const Summary& summary) const;          // the table on stdout
   void write(const RunContext& context, const Summary& summary) const; // CSV, HDF5, JSON, plots
 
   // The rig's material table (rig::rig_material_table).

@@ -46,6 +46,7 @@ beltsim_plain_library(beltsim_dem_mpi SOURCES
   mpi/halo_exchange.cc
   mpi/neighbour_exchange.cc
   mpi/particle_migration.cc
+  mpi/slab_balance.cc
   mpi/slab_decomposition.cc
 )
 target_link_libraries(beltsim_dem_mpi PUBLIC beltsim_dem MPI::MPI_CXX)

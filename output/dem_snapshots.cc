@@ -70,6 +70,9 @@ VtuGrid wall_grid(const dem::SensorContext& c)
       force.values[3 * cell + d] -= r.force[d]; // the wall feels the opposite
     pressure.values[cell] += r.normal_force / c.walls.mesh(r.wall).area(r.triangle);
   });
+  // Every rank holds every wall, and its own particles' contacts with it.
+  c.sum_over_ranks(force.values);
+  c.sum_over_ranks(pressure.values);
   g.point_data = {std::move(velocity)};
   g.cell_data = {std::move(wall), std::move(force), std::move(pressure)};
   return g;
@@ -94,12 +97,31 @@ void DemSnapshots::record(const dem::SensorContext& c)
 void DemSnapshots::write(const dem::SensorContext& c)
 {
   char index[16];
-  std::snprintf(index, sizeof index, "%06zu", particles_.size());
-  const std::string particles = std::string("snapshots/particles_") + index + ".vtu",
+  std::snprintf(index, sizeof index, "%06zu", taken_++);
+  const std::string particles = std::string("particles_") + index,
                     walls = std::string("snapshots/walls_") + index + ".vtu";
-  write_vtu(folder_ / particles, particle_grid(c.particles));
-  write_vtu(folder_ / walls, wall_grid(c));
-  particles_.add(c.time, particles);
+  const VtuGrid wall_loads = wall_grid(c); // collective on ranks
+  const VtuGrid spheres = particle_grid(c.particles);
+  const int rank = c.decomposition ? c.decomposition->rank() : 0;
+  std::string listed = "snapshots/" + particles + ".vtu";
+  if (c.decomposition) {
+    // One piece per rank, each written by its rank; rank 0 indexes them (their names are known
+    // without asking) in a .pvtu, which the collection lists.
+    const auto piece = [&](int r) { return particles + "_" + std::to_string(r) + ".vtu"; };
+    write_vtu(folder_ / "snapshots" / piece(rank), spheres);
+    listed = "snapshots/" + particles + ".pvtu";
+    std::vector<std::string> pieces;
+    for (int r = 0; r < c.decomposition->ranks(); ++r)
+      pieces.push_back(piece(r));
+    if (rank == 0)
+      write_pvtu(folder_ / listed, spheres, pieces);
+  } else {
+    write_vtu(folder_ / listed, spheres);
+  }
+  if (rank != 0)
+    return;
+  write_vtu(folder_ / walls, wall_loads);
+  particles_.add(c.time, listed);
   walls_.add(c.time, walls);
 }
 

@@ -3,7 +3,9 @@
 //   <folder>/particles.pvd  spheres: radius, velocity, angular velocity, force, material, id
 //   <folder>/walls.pvd      all mesh walls: wall id, per-triangle force and pressure of the
 //                           step, vertex velocities (infinite planes are not drawn)
-//   <folder>/snapshots/     the .vtu files they list
+//   <folder>/snapshots/     the .vtu files they list; on MPI ranks the particles are one
+//                           piece per rank (particles_<n>_<rank>.vtu) indexed by a .pvtu
+//                           that particles.pvd lists, the walls' loads are summed over ranks
 // Each .vtu and .pvd is written atomically, so an interrupted run leaves readable collections.
 
 #include "dem/sensors/sensor.h"
@@ -29,7 +31,7 @@ public:
   std::vector<const dem::TimeSeries*> series() const override { return {}; }
   // Takes a snapshot now, whatever the interval.
   void write(const dem::SensorContext& c);
-  std::size_t count() const { return particles_.size(); }
+  std::size_t count() const { return taken_; }
   // Only the time of the next snapshot: a continued run writes its collections afresh into its
   // own folder, where the earlier run's .vtu files are not.
   void write_state(dem::OutputArchive& out) const override { out.put(next_); }
@@ -39,7 +41,8 @@ private:
   std::filesystem::path folder_;
   double interval_;
   double next_ = 0.0;
-  PvdCollection particles_, walls_;
+  std::size_t taken_ = 0;           // snapshots of this run, on every rank
+  PvdCollection particles_, walls_; // written by rank 0
 };
 
 } // namespace beltsim::output

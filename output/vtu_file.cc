@@ -101,4 +101,27 @@ void write_vtu(const std::filesystem::path& target, const VtuGrid& grid)
   write_file_atomically(target, out.str());
 }
 
+void write_pvtu(const std::filesystem::path& target, const VtuGrid& layout,
+                const std::vector<std::string>& pieces)
+{
+  std::ostringstream out;
+  const auto declare = [&](const char* tag, const std::vector<VtuArray>& list) {
+    out << "    <" << tag << ">\n";
+    for (const VtuArray& a : list)
+      out << "      <PDataArray type=\"Float64\" Name=\"" << a.name << "\" NumberOfComponents=\""
+          << a.components << "\"/>\n";
+    out << "    </" << tag << ">\n";
+  };
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  declare("PPointData", layout.point_data);
+  declare("PCellData", layout.cell_data);
+  declare("PPoints", {{"position [m]", 3, {}}});
+  for (const std::string& piece : pieces)
+    out << "    <Piece Source=\"" << piece << "\"/>\n";
+  out << "  </PUnstructuredGrid>\n</VTKFile>\n";
+  write_file_atomically(target, out.str());
+}
+
 } // namespace beltsim::output

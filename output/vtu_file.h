@@ -41,6 +41,11 @@ struct VtuGrid
 // cell names a point that does not exist; nothing is written then.
 void write_vtu(const std::filesystem::path& target, const VtuGrid& grid);
 
+// The parallel index (.pvtu) of pieces written with write_vtu, each with the arrays of `layout`
+// (whose values are not read); `pieces` are relative to the .pvtu's folder.
+void write_pvtu(const std::filesystem::path& target, const VtuGrid& layout,
+                const std::vector<std::string>& pieces);
+
 // Standard base64 (RFC 4648) of raw bytes, as VTK's "binary" format expects.
 std::string base64(std::span<const unsigned char> bytes);
 

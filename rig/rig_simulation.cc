@@ -65,6 +65,12 @@ RigSimulation::RigSimulation(const RigSettings& s, const dem::DemSettings& dem,
   }
 }
 
+void RigSimulation::distribute(const dem::MakeDecomposition& make)
+{
+  if (make)
+    dem_.set_decomposition(make(0.0, s_.geometry.trough.length, s_.geometry.periodic));
+}
+
 bool RigSimulation::fill()
 {
   run_.set_stage("fill");

@@ -77,6 +77,9 @@ public:
                 const dem::MaterialTable& materials, const dem::SizeDistribution& sizes,
                 std::unique_ptr<SideAngle> motion, std::ostream* progress);
 
+  // Spreads the rig over processes in slabs along x (walls and motions replicated on each),
+  // before fill() or read_restart(); `make` empty keeps it serial.
+  void distribute(const dem::MakeDecomposition& make);
   // Both return false if interrupted.
   bool fill();
   bool oscillate();

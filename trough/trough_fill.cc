@@ -19,13 +19,19 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
   FillReport report;
   const double dt = dem.settings().time_step;
   auto& p = dem.particles();
-  const std::size_t removed_before = dem.removed_particles();
+  // Counts and mass over all ranks when the DEM is distributed (every call is collective).
+  const auto count = [&](std::size_t local) {
+    return static_cast<std::size_t>(dem.sum_over_ranks(static_cast<double>(local)));
+  };
+  const std::size_t removed_before = dem.totals_over_ranks().removed;
   // What the trough holds now; an interrupted fill reports it too.
   const auto finish = [&] {
-    report.lost = dem.removed_particles() - removed_before - report.removed_by_shaping;
-    report.particles = p.n_owned();
+    const dem::DemSystem::Totals totals = dem.totals_over_ranks();
+    report.lost = totals.removed - removed_before - report.removed_by_shaping;
+    report.particles = totals.particles;
     for (std::size_t i = 0; i < p.n_owned(); ++i)
       report.mass += p.mass[i];
+    report.mass = dem.sum_over_ranks(report.mass);
     report.bulk_density = report.mass / (t.fill_area() * t.length);
     report.kinetic_energy = dem.kinetic_energy();
     return report;
@@ -53,7 +59,7 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
   }
   for (const auto& q : generated)
     dem.add_particle(q.x, q.radius, material);
-  report.generated = p.n_owned();
+  report.generated = count(p.n_owned());
 
   // 2. Settle (the rig: with its sides at β₀).
   if (!advance(std::lround(s.settle_time / dt)))
@@ -61,11 +67,13 @@ FillReport fill_trough(dem::DemSystem& dem, const TroughSection& t,
 
   // 3. Remove the particles whose centre lies above the target surface: they are moved far
   //    below the domain, so the DEM's own removal drops them with their contact history.
+  std::size_t shaped = 0;
   for (std::size_t i = 0; i < p.n_owned(); ++i)
     if (p.x[i].z() > t.fill_surface_height(p.x[i].y())) {
       p.x[i].z() = dem.settings().domain_lower.z() - 1.0;
-      ++report.removed_by_shaping;
+      ++shaped;
     }
+  report.removed_by_shaping = count(shaped);
   dem.request_rebuild();
 
   // 4. Settle again.

@@ -1,5 +1,7 @@
 #include "dem/mpi/slab_decomposition.h"
 
+#include "dem/mpi/slab_balance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -37,8 +39,10 @@ int upper_neighbour(MPI_Comm comm, bool periodic)
 
 } // namespace
 
-SlabDecomposition::SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic)
+SlabDecomposition::SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic,
+                                     int balance_every)
     : rank_(comm_rank(comm)), ranks_(comm_size(comm)), periodic_(periodic),
+      balance_every_(balance_every),
       exchange_(comm, lower_neighbour(comm, periodic), upper_neighbour(comm, periodic))
 {
   if (!(x_upper > x_lower))
@@ -76,8 +80,26 @@ void SlabDecomposition::sum(std::span<double> values) const
   exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_SUM);
 }
 
+void SlabDecomposition::balance(const ParticleStore& p)
+{
+  // 64 bins per slab resolve a slab's count to a few per cent of it for any packing that is
+  // not concentrated in a few bins.
+  std::vector<double> counts(64 * static_cast<std::size_t>(ranks_), 0.0);
+  const double lo = bounds_.front(), scale = counts.size() / (bounds_.back() - lo);
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const double bin = std::floor((p.x[i].x() - lo) * scale);
+    counts[static_cast<std::size_t>(std::clamp(bin, 0.0, counts.size() - 1.0))] += 1.0;
+  }
+  sum(counts);
+  bounds_ = balanced_faces(bounds_, counts, halo_width_);
+}
+
 void SlabDecomposition::migrate(ParticleStore& p, std::vector<VerletList::Entry>& pair_history)
 {
+  // Faces move at a rebuild, before the migration that then hands the particles on.  The halo
+  // is that of the last rebuild: a scene's largest particle and skin stay.
+  if (balance_every_ > 0 && halo_width_ > 0.0 && ++rebuilds_ % balance_every_ == 0)
+    balance(p);
   const auto destination = [&](const Vec3& x) {
     const int o = owner(x.x());
     return o == rank_ ? -1 : static_cast<int>(side_towards(o));
@@ -99,13 +121,17 @@ void SlabDecomposition::migrate(ParticleStore& p, std::vector<VerletList::Entry>
 void SlabDecomposition::build_halo(ParticleStore& p, double halo)
 {
   // Ghosts come from the adjacent slabs only, so a slab must be at least a halo wide.
-  const double width = (bounds_.back() - bounds_.front()) / ranks_;
+  double width = bounds_.back() - bounds_.front();
+  for (int r = 0; r < ranks_; ++r)
+    width = std::min(width, bounds_[r + 1] - bounds_[r]);
   if (width < halo)
-    throw std::runtime_error(
-        "domain decomposition: a slab of " + std::to_string(width) + " m on " +
-        std::to_string(ranks_) + " ranks is narrower than the halo of " + std::to_string(halo) +
+    throw TooManyRanks(
+        "mpirun -np " + std::to_string(ranks_) + ": too many ranks for this scene; a slab of " +
+        std::to_string(width) + " m is narrower than the halo of " + std::to_string(halo) +
         " m (largest contact range + skin); use at most " +
-        std::to_string(static_cast<int>((bounds_.back() - bounds_.front()) / halo)) + " ranks");
+        std::to_string(std::max(1, static_cast<int>((bounds_.back() - bounds_.front()) / halo))) +
+        " ranks");
+  halo_width_ = halo;
   const double period = bounds_.back() - bounds_.front();
   // Images sent down from rank 0 wrap to the top of the domain, those sent up from the last
   // rank to the bottom.

@@ -10,15 +10,18 @@
 
 namespace beltsim::dem::mpi {
 
-// The DEM's domain decomposition on MPI: [x_lower, x_upper) cut into equal slabs along the
-// conveyor axis, one per rank of `comm`, rank r holding [x_r, x_r+1).  Particles below the first
+// The DEM's domain decomposition on MPI: [x_lower, x_upper) cut into slabs along the conveyor
+// axis, one per rank of `comm`, rank r holding [x_r, x_r+1); equal at first, and with
+// balance_every > 0 moved every so many neighbour rebuilds to equal particle counts
+// (slab_balance.h), never narrower than the halo of the rebuild before.  Particles below the first
 // or above the last slab belong to the first or last rank; with periodic set, the last rank's
 // upper neighbour is rank 0 and the halo between them carries the periodic images.  Walls are
 // not split: every rank holds all of them.
 class SlabDecomposition final : public DomainDecomposition
 {
 public:
-  SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic);
+  SlabDecomposition(MPI_Comm comm, double x_lower, double x_upper, bool periodic,
+                    int balance_every = 0);
 
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
@@ -30,6 +33,7 @@ public:
   void update_halo(ParticleStore& p) override;
   void fold_halo_forces(ParticleStore& p) override;
 
+  const std::vector<double>& faces() const { return bounds_; }
   double slab_lower() const { return bounds_[rank_]; }
   double slab_upper() const { return bounds_[rank_ + 1]; }
   // In MPI: exchanges and reductions.
@@ -37,11 +41,16 @@ public:
 
 private:
   int owner(double x) const;
+  // Moves the inner faces to equal particle counts; collective.
+  void balance(const ParticleStore& p);
   // The side towards rank `to` (the shorter way round when periodic).
   Side side_towards(int to) const;
 
   int rank_ = 0, ranks_ = 1;
   bool periodic_;
+  int balance_every_;
+  long rebuilds_ = 0;
+  double halo_width_ = 0.0;    // of the last build_halo
   std::vector<double> bounds_; // ranks_ + 1 slab faces
   // Reductions are logically const; the exchange books their time.
   mutable NeighbourExchange exchange_;

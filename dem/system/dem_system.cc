@@ -1,6 +1,7 @@
 #include "dem/system/dem_system.h"
 
 #include "dem/core/parallel.h"
+#include "dem/system/interrupt.h"
 #include "dem/system/velocity_verlet.h"
 
 #include <cmath>
@@ -42,6 +43,7 @@ void DemSystem::set_decomposition(std::unique_ptr<DomainDecomposition> d)
   domain_ = std::move(d);
   if (!distributed())
     return;
+  InterruptGuard::require_agreement();
   std::vector<char> keep(p_.n_owned());
   for (std::size_t i = 0; i < keep.size(); ++i)
     keep[i] = domain_->owns(p_.x[i]);
@@ -140,9 +142,12 @@ void DemSystem::update_neighbours()
   if (distributed()) {
     // All ranks rebuild together (the maximum of this flag over the ranks is the criterion on
     // the largest displacement of all), or a halo would list particles that have moved on.
-    double any = rebuild ? 1.0 : 0.0;
-    domain_->max({&any, 1});
-    rebuild = any > 0.0;
+    // The same reduction agrees on a stop that any rank's Ctrl-C asked for (interrupt.h).
+    double any[2] = {rebuild ? 1.0 : 0.0, InterruptGuard::signalled() ? 1.0 : 0.0};
+    domain_->max(any);
+    rebuild = any[0] > 0.0;
+    if (any[1] > 0.0)
+      InterruptGuard::agree();
   }
   if (rebuild) {
     rebuild_neighbours();

@@ -96,6 +96,8 @@ public:
     std::size_t particles, ghosts, pair_contacts, wall_contacts, removed;
   };
   Totals totals_over_ranks() const;
+  // The sum over the ranks of a rank's value (the value itself when serial; collective).
+  double sum_over_ranks(double local) const;
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
 
   // Restart support (see restart.h): a full rebuild before the next step, and the pieces of
@@ -124,8 +126,6 @@ private:
   void wrap_and_remove_lost();
   void add_periodic_images();
   double largest_radius() const;
-  // The sum over the ranks of a rank's value (the value itself when serial).
-  double sum_over_ranks(double local) const;
   ContactLaw law() const { return {*model_, rolling_.get(), coefficients_}; }
 
   DemSettings s_;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace beltsim::dem {
@@ -47,6 +48,13 @@ public:
 
   // Wall-clock seconds this rank has spent communicating so far.
   virtual double communication_seconds() const = 0;
+};
+
+// Thrown by every rank alike when the scene is too short along x for the rank count: a slab
+// must be at least a halo wide.  Bad input (the CLI exits 2), as it names the usable maximum.
+struct TooManyRanks : std::invalid_argument
+{
+  using std::invalid_argument::invalid_argument;
 };
 
 // How a scene that knows its extent along x gets a decomposition from the caller (the CLI

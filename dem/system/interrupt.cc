@@ -6,7 +6,9 @@ namespace beltsim::dem {
 namespace {
 
 volatile std::sig_atomic_t interrupted = 0;
-int depth = 0; // guards alive; set and read on the main thread only
+// Set and read on the main thread only.
+int depth = 0; // guards alive
+bool agreement_required = false, agreed = false;
 
 extern "C" void on_interrupt(int)
 {
@@ -19,24 +21,43 @@ InterruptGuard::InterruptGuard()
 {
   if (depth++ > 0)
     return;
-  previous_ = std::signal(SIGINT, on_interrupt);
+  previous_int_ = std::signal(SIGINT, on_interrupt);
+  previous_term_ = std::signal(SIGTERM, on_interrupt);
   interrupted = 0;
+  agreed = false;
 }
 
 InterruptGuard::~InterruptGuard()
 {
-  if (--depth == 0)
-    std::signal(SIGINT, previous_);
+  if (--depth > 0)
+    return;
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
 }
 
 bool InterruptGuard::requested()
 {
-  return interrupted != 0;
+  return agreement_required ? agreed : interrupted != 0;
 }
 
 void InterruptGuard::request()
 {
   interrupted = 1;
+}
+
+bool InterruptGuard::signalled()
+{
+  return interrupted != 0;
+}
+
+void InterruptGuard::require_agreement()
+{
+  agreement_required = true;
+}
+
+void InterruptGuard::agree()
+{
+  agreed = true;
 }
 
 } // namespace beltsim::dem

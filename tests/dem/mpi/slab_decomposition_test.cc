@@ -1,9 +1,12 @@
 #include "../dem_test_scene.h"
 #include "../walls/mesh_builders.h"
+#include "dem/mpi/slab_balance.h"
 #include "dem/mpi/slab_decomposition.h"
 #include "dem/sensors/pressure_pad.h"
 #include "dem/system/dem_system.h"
+#include "dem/system/run_control.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -29,10 +32,13 @@ bool rank_zero()
   return rank == 0;
 }
 
-void decompose(DemSystem& dem, double x_lower, double x_upper)
+// `balance_every`: neighbour rebuilds between moves of the slab faces (0: equal slabs).
+const mpi::SlabDecomposition& decompose(DemSystem& dem, double x_lower, double x_upper,
+                                        int balance_every = 0)
 {
-  dem.set_decomposition(std::make_unique<mpi::SlabDecomposition>(MPI_COMM_WORLD, x_lower, x_upper,
-                                                                 dem.settings().periodic_x));
+  dem.set_decomposition(std::make_unique<mpi::SlabDecomposition>(
+      MPI_COMM_WORLD, x_lower, x_upper, dem.settings().periodic_x, balance_every));
+  return static_cast<const mpi::SlabDecomposition&>(*dem.decomposition());
 }
 
 // A field of the owned particles gathered on every rank, indexed by id (zero for absent ids).
@@ -140,6 +146,24 @@ TEST(SlabDecomposition, CrossingRanksAndThePeriodicFaceKeepsContacts)
   EXPECT_GT(0.025 + 0.5 * periodic.time(), 2 * 0.03 + 0.02); // crossed the period twice
 }
 
+TEST(SlabDecomposition, CtrlCOnOneRankStopsEveryRankAfterTheSameStep)
+{
+  // Ctrl-C reaches the last rank alone, after step 11.  Serial, the run stops there (as in
+  // run_control_test); on ranks the stop is agreed in step 12's reduction, so every rank stops
+  // after step 12, and none waits in a reduction the others have left.
+  DemSystem dem = doublet(true);
+  decompose(dem, 0.0, 0.03);
+  RunControl run(dem, nullptr, "test");
+  ASSERT_TRUE(run.advance(10));
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == world_size() - 1)
+    run.set_checkpoint(1, 0, [] { InterruptGuard::request(); });
+  EXPECT_FALSE(run.advance(100));
+  EXPECT_EQ(dem.step_count(), world_size() > 1 ? 12 : 11);
+  EXPECT_TRUE(RunControl::interrupted());
+}
+
 TEST(SlabDecomposition, PeriodicPackingConservesMomentumAndEnergy)
 {
   // The serial energy test's dense, frictionless, elastic packing (velocity_verlet_test.cc),
@@ -170,7 +194,7 @@ TEST(SlabDecomposition, PeriodicPackingConservesMomentumAndEnergy)
   // Velocities by id, before the decomposition drops the other ranks' particles.
   for (std::size_t i = 0; i < dem.particles().n_owned(); ++i)
     dem.particles().v[i] = v0[dem.particles().id[i]];
-  decompose(dem, 0.0, length);
+  decompose(dem, 0.0, length, 1); // the faces move at every rebuild
 
   const auto momentum = [&] {
     double m[2] = {0.0, 0.0}; // x momentum, sum of m |v|
@@ -211,18 +235,21 @@ struct SettledBox
   double pad_pressure; // mean over the last 0.1 s on the central 40 x 20 mm of the floor [Pa]
   double coordination; // 2 * pair contacts / particles
   double kinetic_energy;
+  double owned; // by this rank at the end
 };
 
-// 250 spheres of 5 mm, a jittered lattice dropped into a 60 x 30 mm box with a meshed floor,
-// settled for 0.3 s and measured for 0.1 s.  `nudge` moves particle 0 along x at the start: a
-// seed of round-off size for the chaos that another summation order seeds as well.
-SettledBox settle_box(bool decomposed, double nudge)
+// 250 spheres of 5 mm, a jittered lattice 52 mm long dropped into a 30 mm wide box with a
+// meshed floor, settled for 0.3 s and measured for 0.1 s.  `nudge` moves particle 0 along x at
+// the start: a seed of round-off size for the chaos that another summation order seeds as well.
+// The box is `lx` long: 60 mm holds the lattice evenly, 120 mm leaves its upper half empty.
+SettledBox settle_box(bool decomposed, double nudge, double lx = 0.06, int balance_every = 0)
 {
   DemSettings s;
   s.time_step = 1e-5;
   DemSystem dem(s, test::single_material(test::pair_properties(0.5, 0.5)));
-  const double lx = 0.06, ly = 0.03, window = 0.1;
-  const int floor = dem.walls().add_mesh(test::flat_grid(0, lx, 0, ly, 0, 6, 3));
+  const double ly = 0.03, window = 0.1;
+  const int floor = dem.walls().add_mesh(
+      test::flat_grid(0, lx, 0, ly, 0, static_cast<int>(std::lround(lx / 0.01)), 3));
   // The side walls; the floor is the mesh.
   for (int d = 0; d < 2; ++d) {
     Vec3 n = Vec3::Zero();
@@ -233,13 +260,13 @@ SettledBox settle_box(bool decomposed, double nudge)
   dem.wall_loads(floor).set_window(window);
   PressurePadSettings pad;
   pad.wall = floor;
-  pad.centre = Vec3(0.5 * lx, 0.5 * ly, 0);
+  pad.centre = Vec3(0.03, 0.5 * ly, 0); // under the lattice's middle
   pad.length_u = 0.04;
   pad.length_v = 0.02;
   pad.interval = window;
   const PressurePad& pressure = dem.add_sensor(std::make_unique<PressurePad>(pad));
   if (decomposed)
-    decompose(dem, 0.0, lx);
+    decompose(dem, 0.0, lx, balance_every);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> jitter(-2e-4, 2e-4);
   int n = 0;
@@ -258,7 +285,7 @@ SettledBox settle_box(bool decomposed, double nudge)
   const DemSystem::Totals t = dem.totals_over_ranks();
   return {load / weight, pressure.pressure().value.back(),
           2.0 * static_cast<double>(t.pair_contacts) / static_cast<double>(t.particles),
-          dem.kinetic_energy()};
+          dem.kinetic_energy(), static_cast<double>(dem.particles().n_owned())};
 }
 
 } // namespace
@@ -284,6 +311,66 @@ TEST(SlabDecomposition, SettledBoxMeasuresAsOnOneRank)
   EXPECT_LT(ranks.kinetic_energy, 1e-5);
   EXPECT_GT(ranks.floor_load, 0.9);
   EXPECT_LT(ranks.floor_load, 1.05);
+}
+
+TEST(SlabBalance, FacesSplitTheCountsEquallyAndKeepTheHaloWidth)
+{
+  using mpi::balanced_faces;
+  const std::vector<double> three{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
+  // Even counts: the equal slabs.
+  const std::vector<double> even(30, 5.0);
+  const std::vector<double> same = balanced_faces(three, even, 0.1);
+  for (int r = 0; r < 4; ++r)
+    EXPECT_NEAR(same[r], three[r], 1e-15);
+  // 40 particles in the first bin of ten, 20 in the second: 20 per slab at x = 0.05, 0.1 of the
+  // bins' uniform interpolation.
+  std::vector<double> heap(10, 0.0);
+  heap[0] = 40.0;
+  heap[1] = 20.0;
+  const std::vector<double> split = balanced_faces(three, heap, 0.01);
+  EXPECT_NEAR(split[1], 0.05, 1e-15);
+  EXPECT_NEAR(split[2], 0.1, 1e-15);
+  EXPECT_EQ(split.front(), 0.0);
+  EXPECT_EQ(split.back(), 1.0);
+  // A halo of 0.2 pushes the faces up to one halo apart, in order.
+  const std::vector<double> wide = balanced_faces(three, heap, 0.2);
+  EXPECT_NEAR(wide[1], 0.2, 1e-15);
+  EXPECT_NEAR(wide[2], 0.4, 1e-15);
+  // The same at the upper end, pushed down.
+  std::reverse(heap.begin(), heap.end());
+  const std::vector<double> down = balanced_faces(three, heap, 0.2);
+  EXPECT_NEAR(down[1], 0.6, 1e-15);
+  EXPECT_NEAR(down[2], 0.8, 1e-15);
+  // Nothing to balance, or no room for three halos: the faces stay.
+  EXPECT_EQ(balanced_faces(three, std::vector<double>(10, 0.0), 0.1), three);
+  EXPECT_EQ(balanced_faces(three, heap, 0.34), three);
+}
+
+TEST(SlabDecomposition, BalancedSlabsCarryEqualCountsAndMeasureAsOnOneRank)
+{
+  // The settled box's lattice in a box twice as long: equal slabs would leave the upper half's
+  // ranks empty (on 2 ranks rank 0 holds all 250).  With the faces moved every 5 rebuilds each
+  // rank ends with 250 / ranks within 10 %, and the box measures as serially within the chaos
+  // band: nine serial runs of this box, particle 0 nudged by 0 to 8e-12 m, gave standard
+  // deviations of 0.0091 (floor load / weight, mean 0.985), 10.8 Pa (pad, mean 203 Pa) and
+  // 0.170 (coordination, mean 2.52: the lattice still creeps into the empty half, 4e-5 J); 4
+  // sqrt(2) sigma, as above: 0.051, 61 Pa and 0.96.
+  const SettledBox serial = settle_box(false, 0.0, 0.12), ranks = settle_box(true, 0.0, 0.12, 5);
+  double counts[2] = {ranks.owned, ranks.owned}; // the fewest and the most on a rank
+  MPI_Allreduce(MPI_IN_PLACE, &counts[0], 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &counts[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const double fair = 250.0 / world_size();
+  if (rank_zero())
+    std::printf("balanced on %d ranks: %.0f to %.0f particles per rank (fair %.1f)\n"
+                "serial: floor load / weight %.4f, pad %.1f Pa, coordination %.3f\n"
+                "decomposed: floor load / weight %.4f, pad %.1f Pa, coordination %.3f\n",
+                world_size(), counts[0], counts[1], fair, serial.floor_load, serial.pad_pressure,
+                serial.coordination, ranks.floor_load, ranks.pad_pressure, ranks.coordination);
+  EXPECT_GE(counts[0], fair * (1.0 - 0.1));
+  EXPECT_LE(counts[1], fair * (1.0 + 0.1));
+  EXPECT_LT(std::abs(ranks.floor_load - serial.floor_load), 0.051);
+  EXPECT_LT(std::abs(ranks.pad_pressure - serial.pad_pressure), 61.0);
+  EXPECT_LT(std::abs(ranks.coordination - serial.coordination), 0.96);
 }
 
 } // namespace beltsim::dem
