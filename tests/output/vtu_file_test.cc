@@ -84,4 +84,28 @@ TEST(PvdCollection, ListsEveryAddedFileInOrder)
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1); // no temporaries
 }
 
+TEST(PvtuFile, DeclaresThePiecesArraysAndListsThePieces)
+{
+  // VTK's PUnstructuredGrid: the arrays by name, type and components, no values, then the
+  // pieces in rank order.
+  const auto file = fresh("pvtu") / "p.pvtu";
+  VtuGrid layout;
+  layout.point_data = {{"radius [m]", 1, {}}, {"velocity [m/s]", 3, {}}};
+  write_pvtu(file, layout, {"p_0.vtu", "p_1.vtu"});
+  const std::string text = test::read_text(file);
+  EXPECT_NE(text.find("<VTKFile type=\"PUnstructuredGrid\""), std::string::npos) << text;
+  EXPECT_NE(text.find("<PDataArray type=\"Float64\" Name=\"velocity [m/s]\" "
+                      "NumberOfComponents=\"3\"/>"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("<PPoints>\n      <PDataArray type=\"Float64\" Name=\"position [m]\" "
+                      "NumberOfComponents=\"3\"/>"),
+            std::string::npos)
+      << text;
+  const auto first = text.find("<Piece Source=\"p_0.vtu\"/>"),
+             second = text.find("<Piece Source=\"p_1.vtu\"/>");
+  ASSERT_NE(second, std::string::npos) << text;
+  EXPECT_LT(first, second);
+}
+
 } // namespace beltsim::output
