@@ -36,10 +36,10 @@ void RigCase::parse(dealii::ParameterHandler& prm)
   dem.parse(prm);
   rig.parse(prm, trough, pads.length);
   rig.settings.fill.seed = dem.seed;
-  dem.check_time_step(
-      rig_materials(material),
-      FillParameters::smallest_diameter(
-          rig.settings.fill, dem::make_size_distribution(material.size_distribution)->min_diameter()));
+  dem.check_time_step(rig_materials(material),
+                      FillParameters::smallest_diameter(
+                          rig.settings.fill,
+                          dem::make_size_distribution(material.size_distribution)->min_diameter()));
 }
 
 void RigCase::require_fill() const
