@@ -9,7 +9,7 @@ namespace beltsim::dem {
 TEST(BoxBenchmark, BuildsTheLiggghtsCaseAndMeasures)
 {
   // A few steps only: the full 60,000 + 20,000 run is `beltsim bench box`.
-  const BoxBenchmarkResult r = run_box_benchmark({20, 10, 1});
+  const BoxBenchmarkResult r = run_box_benchmark({20, 10, 1, {}});
   EXPECT_EQ(r.particles, 17820u); // as LIGGGHTS creates them
   EXPECT_EQ(r.threads, 1);
   // The lowest layer starts 2.7 mm above the floor and the lattice spacing leaves 0.2 mm gaps,
