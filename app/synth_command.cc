@@ -7,7 +7,6 @@
 #include "output/atomic_file.h"
 #include "recordings/pad_names.h"
 #include "recordings/tekscan_writer.h"
-#include "rig/rig_simulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,10 +51,6 @@ void SynthCommand::parse_parameters(dealii::ParameterHandler& prm)
     const double change = *synth_.effect_size - mechanism_reference(case_.material, *synth_.effect);
     with_mechanism(case_.material, *synth_.effect, change); // checks the material allows it
   }
-  case_.dem.check_time_step(
-      rig::rig_material_table(case_.material.particle_material(), case_.material.particle_pair(),
-                              case_.material.belt_pair(), case_.material.end_wall_pair()),
-      dem::make_size_distribution(case_.material.size_distribution)->min_diameter());
 }
 
 SynthCommand::Recording SynthCommand::record(const RigRun& truth,

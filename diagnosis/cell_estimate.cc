@@ -159,7 +159,6 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
       const std::size_t k = p * bins + b;
       out.swing_loading[k] = out.mean[k] - pad_mean;
       a2 += out.swing_loading[k] * out.swing_loading[k];
-      shape[p] += out.swing_loading[k] * out.swing_loading[k] / bins;
       level[p] += out.mean[k] * out.mean[k] / bins;
       for (const RowStatistics& s : per_seed) {
         if (m > 1)
@@ -167,6 +166,16 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
         within[p] += s.variance_of_mean[k] / m / bins;
       }
     }
+    shape[p] = a2 / bins;
+    // The swing scale of cells x about cells ref: their difference projected on the loading.
+    const auto swing_scale = [&](const std::vector<double>& x, const std::vector<double>& ref) {
+      double beta = 0.0;
+      for (int b = 0; b < bins && a2 > 0.0; ++b) {
+        const std::size_t k = p * bins + b;
+        beta += (x[k] - ref[k]) * out.swing_loading[k] / a2;
+      }
+      return beta;
+    };
     double swing = 0.0, rest = 0.0;
     // The cycle-to-cycle part of a seed's swing scale, from each cycle's own: it keeps the
     // correlation between bins (AR noise) that the cells' variances leave out.
@@ -175,23 +184,17 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
       const double rows = static_cast<double>(c.rows());
       double b_sum = 0.0, b_sq = 0.0;
       for (const std::vector<double>& row : c.value) {
-        double beta = 0.0;
-        for (int b = 0; b < bins; ++b) {
-          const std::size_t k = p * bins + b;
-          beta += a2 > 0.0 ? (row[k] - per_seed[si].mean[k]) * out.swing_loading[k] / a2 : 0.0;
-        }
+        const double beta = swing_scale(row, per_seed[si].mean);
         b_sum += beta;
         b_sq += beta * beta;
       }
       within_swing_sum += (b_sq - b_sum * b_sum / rows) / (rows - 1.0) / rows / m / pads;
     }
     for (const RowStatistics& s : per_seed) {
-      double alpha = 0.0, beta = 0.0;
-      for (int b = 0; b < bins; ++b) {
-        const std::size_t k = p * bins + b;
-        alpha += (s.mean[k] - out.mean[k]) / bins;
-        beta += a2 > 0.0 ? (s.mean[k] - out.mean[k]) * out.swing_loading[k] / a2 : 0.0;
-      }
+      const double beta = swing_scale(s.mean, out.mean);
+      double alpha = 0.0;
+      for (int b = 0; b < bins; ++b)
+        alpha += (s.mean[p * bins + b] - out.mean[p * bins + b]) / bins;
       for (int b = 0; b < bins; ++b) {
         const std::size_t k = p * bins + b;
         const double e = s.mean[k] - out.mean[k] - alpha - beta * out.swing_loading[k];
