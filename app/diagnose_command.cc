@@ -94,14 +94,16 @@ void DiagnoseCommand::simulate()
     pads_.push_back(r.pad);
   cycles_ = diagnosis_.cycles_to_simulate(frequency_);
   case_.dem.apply_threads();
+  packings_.resize(diagnosis_.seeds);
   for (int k = 0; k < diagnosis_.seeds; ++k) {
-    RigRun run = case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_,
-                           pads_, "diagnose: base run " + std::to_string(k + 1));
+    RigRun run =
+        case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_, pads_,
+                  "diagnose: base run " + std::to_string(k + 1), {nullptr, &packings_[k]});
     clock_ = run.clock;
     base_.push_back(std::move(run.pads));
     ++simulations_;
   }
-  // The same seeds with one DEM parameter changed: common random numbers.
+  // One DEM parameter changed on the base runs' packings: common random numbers.
   for (diagnosis::MechanismKind kind : diagnosis_.mechanisms) {
     if (!diagnosis::needs_simulation(kind))
       continue;
@@ -110,11 +112,20 @@ void DiagnoseCommand::simulate()
       RigRun run = case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
                              case_.dem.settings.time_step, cycles_, pads_,
                              "diagnose: " + p.parameter + " + " + std::to_string(p.step) +
-                                 ", run " + std::to_string(k + 1));
+                                 ", run " + std::to_string(k + 1),
+                             packing_of(kind, k));
       perturbed_[kind].push_back(std::move(run.pads));
       ++simulations_;
     }
   }
+}
+
+PackingSource DiagnoseCommand::packing_of(diagnosis::MechanismKind kind, int seed) const
+{
+  // Other sizes are other particles: size_spread alone fills again (from the same seed).
+  if (kind == diagnosis::MechanismKind::size_spread)
+    return {};
+  return {&packings_.at(seed), nullptr};
 }
 
 std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::Mechanism& chosen,
@@ -157,7 +168,7 @@ std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::M
                   p.parameter.c_str(), reference + p.step, p.unit.c_str(), k + 1);
     runs.push_back(at_estimate
                        .run(seed_of(case_, k), at_estimate.material, case_.dem.settings.time_step,
-                            cycles_, pads_, label)
+                            cycles_, pads_, label, packing_of(kind, k))
                        .pads);
     ++simulations_;
   }
@@ -248,6 +259,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"heldout_pad_rmse_before_Pa", d.heldout_pad_rmse_before},
       {"heldout_pad_rmse_after_Pa", d.heldout_pad_rmse_after},
       {"recording_frequency_Hz", d.recording_clock.frequency},
+      {"realignment_cycles", d.realignment},
       {"cycles_used", d.cycles},
       {"seeds", diagnosis_.seeds},
       {"z", d.z},

@@ -32,6 +32,8 @@ private:
   diagnosis::Diagnosis analyse(); // the method on the traces
   // Runs of every seed with the chosen mechanism at its first estimate u (diagnosis::Refinement).
   std::unique_ptr<diagnosis::Mechanism> refine(const diagnosis::Mechanism& chosen, double u);
+  // The packing a run of mechanism `kind` with packing seed number `seed` starts from.
+  PackingSource packing_of(diagnosis::MechanismKind kind, int seed) const;
   nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
   void report(const diagnosis::Diagnosis& d) const; // stdout
   void write(const RunContext& context, const nlohmann::json& summary,
@@ -45,6 +47,7 @@ private:
   std::vector<std::string> pads_; // recorded pads, canonical
   int cycles_ = 0;                // simulated per run
   std::vector<diagnosis::PadTraces> base_;
+  std::vector<std::string> packings_; // the base runs' filled rigs, by seed (PackingSource)
   std::map<diagnosis::MechanismKind, std::vector<diagnosis::PadTraces>> perturbed_;
   analysis::CycleClock clock_;
   int simulations_ = 0;

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 namespace beltsim::app {
 dem::MaterialTable rig_materials(const MaterialParameters& m)
@@ -50,8 +51,8 @@ void RigCase::require_fill() const
 }
 
 RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
-                    int cycles, const std::vector<std::string>& pad_names,
-                    const std::string& label) const
+                    int cycles, const std::vector<std::string>& pad_names, const std::string& label,
+                    PackingSource packing) const
 {
   const auto start = std::chrono::steady_clock::now();
   rig::RigSettings settings = rig.settings;
@@ -62,8 +63,21 @@ RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, 
   const auto sizes = dem::make_size_distribution(run_material.size_distribution);
   rig::RigSimulation sim(settings, numerics, rig_materials(run_material), *sizes, rig.make_motion(),
                          &std::cerr);
-  std::cerr << label << ": seed " << seed << ", " << cycles << " cycles\n";
-  if (!sim.fill() || !sim.oscillate())
+  if (packing.from) {
+    std::cerr << label << ": the packing of seed " << seed << ", " << cycles << " cycles\n";
+    std::istringstream in(*packing.from, std::ios::binary);
+    sim.read_restart(in);
+  } else {
+    std::cerr << label << ": seed " << seed << ", " << cycles << " cycles\n";
+    if (!sim.fill())
+      throw dem::Interrupted();
+  }
+  if (packing.keep) {
+    std::ostringstream out(std::ios::binary);
+    sim.write_restart(out);
+    *packing.keep = std::move(out).str();
+  }
+  if (!sim.oscillate())
     throw dem::Interrupted();
 
   // Pad means over their sample interval, stamped at its middle, from the oscillation start.

@@ -27,6 +27,16 @@ struct RigRun
   double seconds = 0.0; // wall time of the run
 };
 
+// Where a run's packing comes from and where it goes: filled from the seed when `from` is null,
+// else read from a filled rig's restart (RigSimulation::write_restart after fill()); `keep`, when
+// set, receives the run's own filled rig.  Runs from one packing with different materials differ
+// by the material alone, not by another packing (the diagnosis's common random numbers).
+struct PackingSource
+{
+  const std::string* from = nullptr;
+  std::string* keep = nullptr;
+};
+
 struct RigCase
 {
   TroughParameters trough{};
@@ -41,11 +51,12 @@ struct RigCase
   // Throws InputError when the case names a restart file: runs of `run` start from a fill.
   void require_fill() const;
 
-  // Fill and oscillate for `cycles` cycles with this packing seed, material and time step, and
-  // return the pads `pad_names` (canonical; "bottom" and "top" are both sides' means).  Throws
-  // dem::Interrupted after Ctrl-C.
+  // Fill (or take `packing.from`) and oscillate for `cycles` cycles with this packing seed,
+  // material and time step, and return the pads `pad_names` (canonical; "bottom" and "top" are
+  // both sides' means).  Throws dem::Interrupted after Ctrl-C.
   RigRun run(std::uint64_t seed, const MaterialParameters& run_material, double time_step,
-             int cycles, const std::vector<std::string>& pad_names, const std::string& label) const;
+             int cycles, const std::vector<std::string>& pad_names, const std::string& label,
+             PackingSource packing = {}) const;
 };
 
 // The rig's material table (rig::rig_material_table) of a material.

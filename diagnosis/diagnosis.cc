@@ -280,14 +280,17 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
 
   std::unique_ptr<Mechanism> refined; // outlives the cells it makes
   out.first_estimate = nan;
+  CycleCells fitted_cells = rec_cells; // the recording as the fitted simulation aligns it
   const CellEstimate sim_after = chosen ? [&] {
-    const CycleCells train =
-        select_pads(select_cycles(rec_cells, cycles.front(), train_end), train_pads);
-    const CellEstimate rec_train = recording_estimate(train);
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
-    const ProjectedFrame train_frame = noise_frame(
-        rec_train.variance, base, index, bins, phase_shift_direction(base, n_pads, bins, index));
-    MechanismFit fit = fit_mechanism(*chosen, model, index, rec_train.mean, train_frame);
+    const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
+    const auto fit_on = [&](const CycleCells& cells, const Mechanism& m) {
+      const CellEstimate rec_train = recording_estimate(
+          select_pads(select_cycles(cells, cycles.front(), train_end), train_pads));
+      return fit_mechanism(m, model, index, rec_train.mean,
+                           noise_frame(rec_train.variance, base, index, bins, train_shift));
+    };
+    MechanismFit fit = fit_on(rec_cells, *chosen);
     const Mechanism* fitted = chosen;
     // A linear response from one perturbed run (or a first-order operator) is biased at an
     // estimate several steps away: fit again to the secant through runs at the estimate.
@@ -295,9 +298,24 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       refined = input.refine(*chosen, fit.u);
     if (refined) {
       out.first_estimate = chosen->reported(fit.u);
-      fit = fit_mechanism(*refined, model, index, rec_train.mean, train_frame);
+      fit = fit_on(rec_cells, *refined);
       fitted = refined.get();
     }
+    // Step 1 put the recording's fundamental on the simulation's.  A mechanism that is
+    // asymmetric in phase (hysteresis, creep, lag) moves the fundamental of both: align again on
+    // the fitted simulation, and fit once more on the cells of that alignment.
+    std::vector<PadTraces> fitted_seeds;
+    for (std::size_t k = 0; k < model.seeds().size(); ++k)
+      fitted_seeds.push_back(fitted->apply(model.seeds()[k], k, fit.u));
+    const analysis::CycleClock first = out.recording_clock;
+    out.recording_clock = align_recording(input.recording, fitted_seeds, input.simulation_clock,
+                                          settings.discarded_cycles, settings.frequency_range);
+    // The nearer of the two starts a whole cycle apart: the cycles keep their numbers.
+    const double moved = (out.recording_clock.t_start - first.t_start) * first.frequency;
+    out.recording_clock.t_start -= std::round(moved) / out.recording_clock.frequency;
+    out.realignment = moved - std::round(moved);
+    fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
+    fit = fit_on(fitted_cells, *fitted);
     out.parameter = fitted->parameter();
     out.unit = fitted->unit();
     out.estimate = fitted->reported(fit.u);
@@ -310,19 +328,24 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   if (!chosen)
     out.estimate = out.ci_low = out.ci_high = nan;
 
-  const CellEstimate held_cycles =
-      recording_estimate(select_cycles(rec_cells, held_start, cycles.back() + 1));
-  const double sq_before = squares(held_cycles.mean, base.mean, n_phase);
-  const double sq_after = squares(held_cycles.mean, sim_after.mean, n_phase);
+  // Before against the first alignment, after against the fitted one's.
+  const auto held_cycles = [&](const CycleCells& cells) {
+    return recording_estimate(select_cycles(cells, held_start, cycles.back() + 1));
+  };
+  const double sq_before = squares(held_cycles(rec_cells).mean, base.mean, n_phase);
+  const double sq_after = squares(held_cycles(fitted_cells).mean, sim_after.mean, n_phase);
   out.heldout_cycles_rmse_before = std::sqrt(sq_before / n_phase);
   out.heldout_cycles_rmse_after = std::sqrt(sq_after / n_phase);
   double pad_before = 0.0, pad_after = 0.0;
   if (n_pads > 1) {
-    const CellEstimate held_pad_cells = recording_estimate(
-        select_pads(select_cycles(rec_cells, cycles.front(), train_end), {held_pad}));
     const std::vector<std::size_t> index = cell_index(n_pads, bins, {held_pad});
-    pad_before = squares(held_pad_cells.mean, pick(base.mean, index), bins);
-    pad_after = squares(held_pad_cells.mean, pick(sim_after.mean, index), bins);
+    const auto held_pad_squares = [&](const CycleCells& cells, const CellEstimate& sim) {
+      const CellEstimate held = recording_estimate(
+          select_pads(select_cycles(cells, cycles.front(), train_end), {held_pad}));
+      return squares(held.mean, pick(sim.mean, index), bins);
+    };
+    pad_before = held_pad_squares(rec_cells, base);
+    pad_after = held_pad_squares(fitted_cells, sim_after);
     out.heldout_pad_rmse_before = std::sqrt(pad_before / bins);
     out.heldout_pad_rmse_after = std::sqrt(pad_after / bins);
   }
@@ -330,12 +353,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   out.heldout_rmse_before = std::sqrt((sq_before + pad_before) / n_held_cells);
   out.heldout_rmse_after = std::sqrt((sq_after + pad_after) / n_held_cells);
 
-  // 7. The traces of the report.
+  // 7. The traces of the report, the recording as the final alignment places it.
+  const CellEstimate rec_fitted = chosen ? recording_estimate(fitted_cells) : rec;
   for (int p = 0; p < n_pads; ++p) {
     PadComparison c{input.pads[p], {}, {}, {}, {}};
     for (int b = 0; b < bins; ++b) {
       c.phase.push_back((b + 0.5) / bins);
-      c.recording.push_back(rec.mean[p * bins + b]);
+      c.recording.push_back(rec_fitted.mean[p * bins + b]);
       c.before.push_back(base.mean[p * bins + b]);
       c.after.push_back(sim_after.mean[p * bins + b]);
     }

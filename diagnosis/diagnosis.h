@@ -67,7 +67,10 @@ struct PadComparison
 
 struct Diagnosis
 {
+  // As the fitted simulation aligns the recording (as the simulation does when none is named);
+  // the fit moved its phase by `realignment` cycles from the first alignment's.
   analysis::CycleClock recording_clock;
+  double realignment = 0.0;
   int cycles = 0;        // complete cycles of the recording used
   int phase_bins = 0;    // used
   GlobalTest global;     // the omnibus chi^2

@@ -10,11 +10,20 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 
 namespace beltsim::rig {
 namespace {
 
 constexpr char restart_magic[] = "beltsim rig restart 2";
+
+// How far the rig had got when its restart file was written.
+enum class RestartStage : std::uint8_t
+{
+  filling = 0, // cannot be continued: the fill's stages keep no restartable state
+  oscillating = 1,
+  filled = 2 // between fill() and oscillate()
+};
 
 // Total steps of fill and oscillation, for the ETA.
 long planned_steps(const RigSettings& s, double dt, double frequency)
@@ -79,6 +88,7 @@ bool RigSimulation::fill()
   fill_ = trough::fill_trough(dem_, s_.geometry.trough, sizes_, particle_material, s_.fill,
                               [&](long steps) { return finished = run_.advance(steps); });
   fill_seconds_ = run_.elapsed_seconds() - start;
+  filled_ = finished;
   return finished;
 }
 
@@ -185,7 +195,10 @@ void RigSimulation::write_restart(std::ostream& stream)
 {
   dem::OutputArchive out(stream);
   out.put_tag(restart_magic);
-  out.put<std::uint8_t>(moving_ ? 1 : 0);
+  const RestartStage stage = moving_   ? RestartStage::oscillating
+                             : filled_ ? RestartStage::filled
+                                       : RestartStage::filling;
+  out.put(static_cast<std::uint8_t>(stage));
   out.put(t_start_);
   out.put<std::int64_t>(step_start_);
   trough::write_fill_report(out, fill_);
@@ -202,14 +215,20 @@ void RigSimulation::read_restart(std::istream& stream)
   }
   if (moving_ || dem_.particles().n_owned() > 0)
     throw std::logic_error("rig restart: read into a fresh rig only");
-  if (in.get<std::uint8_t>() == 0)
+  const auto stage = static_cast<RestartStage>(in.get<std::uint8_t>());
+  if (stage > RestartStage::filled)
+    throw std::runtime_error("rig restart: unknown stage " +
+                             std::to_string(static_cast<int>(stage)) + " (a corrupt file?)");
+  if (stage == RestartStage::filling)
     throw std::runtime_error("rig restart: the file was written during the fill, which cannot be "
                              "continued; rerun the case");
   t_start_ = in.get<double>();
   step_start_ = in.get<std::int64_t>();
   fill_ = trough::read_fill_report(in);
   // The sensors and the motion first: the DEM restart restores their state.
-  start_motion();
+  if (stage == RestartStage::oscillating)
+    start_motion();
+  filled_ = true;
   dem::read_restart(dem_, stream);
 }
 

@@ -85,9 +85,10 @@ public:
   bool oscillate();
 
   // Restart files: the rig's own state (oscillation start, fill report) followed by the DEM
-  // state with its sensors (dem::write_restart).  Written during or after the oscillation;
-  // read_restart() then takes the place of fill(), and oscillate() runs the cycles that remain
-  // of measurement.cycles, bit-identically to an uninterrupted run.
+  // state with its sensors (dem::write_restart).  Written after the fill, or during or after the
+  // oscillation; read_restart() then takes the place of fill(), and oscillate() runs the cycles
+  // that remain of measurement.cycles, bit-identically to an uninterrupted run.  A rig of
+  // another material may read a filled rig's file: it oscillates the same packing.
   void write_restart(std::ostream& out);
   void read_restart(std::istream& in);
   // During oscillate(), calls `write` after every `cycles` cycles (0: never).
@@ -128,6 +129,7 @@ private:
   std::array<const dem::LoadProfile*, 2> profiles_{};
   double t_start_ = 0.0;
   long step_start_ = 0; // DEM step count at the start of the oscillation
+  bool filled_ = false; // fill() finished (or a restart was read)
   bool moving_ = false; // the oscillation has started (or was restored)
   double fill_seconds_ = 0.0, oscillation_seconds_ = 0.0;
   int checkpoint_cycles_ = 0;

@@ -213,6 +213,31 @@ TEST(RefinedDemMechanism, RunsAtTheFirstEstimateRemoveMostOfTheLinearBias)
   EXPECT_GE(d.ci_high, truth);
 }
 
+// Hysteresis (an over-read while unloading) moves a pad's fundamental later, and with it the
+// first alignment, which puts the recording's fundamental on the simulation's.  Re-aligned on
+// the fitted simulation, the recording's clock is the rig's own again.
+TEST(Realignment, PutsAnAsymmetricMechanismsRecordingBackOnTheRigsClock)
+{
+  const Case c(101);
+  const std::unique_ptr<Mechanism> gen = generator(c.rig, MechanismKind::sensor_hysteresis);
+  const std::uint64_t noise = 202;
+  const double u = 3.0 * concealed_size(c.rig, *gen, noise, concealed_rise);
+  const Diagnosis d = c.run(recording_with(c.rig, gen.get(), u, noise));
+  SCOPED_TRACE(d.sentence);
+  ASSERT_EQ(d.mechanism, "sensor_hysteresis");
+  // Phase errors against the rig's clock in the middle of the recording [cycles].
+  const analysis::CycleClock truth = c.rig.recording_clock();
+  const double t = 0.5 * c.rig.recorded_cycles / c.rig.recording_frequency;
+  const auto wrapped = [](double x) { return x - std::round(x); };
+  const double after = wrapped(d.recording_clock.phase(t) - truth.phase(t));
+  const double before = wrapped(after + d.realignment);
+  std::printf("phase error: first alignment %.5f, after the fit %.5f cycles\n", before, after);
+  EXPECT_GT(std::abs(before), 0.02); // the first alignment was off by 0.04 (a bin is 0.05)
+  EXPECT_LT(std::abs(after), std::abs(before) / 3.0);
+  EXPECT_LE(d.ci_low, gen->reported(u));
+  EXPECT_GE(d.ci_high, gen->reported(u));
+}
+
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
 {
   int none = 0;

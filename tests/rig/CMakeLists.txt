@@ -30,3 +30,6 @@ add_dependencies(rig_ranks_test beltsim)
 add_test(NAME rig_ranks COMMAND rig_ranks_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(rig_ranks PROPERTIES TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# A filled rig's restart as the start of runs with other materials (the diagnosis's packings).
+beltsim_test(rig_packing_test SOURCES rig_packing_test.cc LIBS beltsim_rig)
