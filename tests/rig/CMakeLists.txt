@@ -33,3 +33,14 @@ set_tests_properties(rig_ranks PROPERTIES TIMEOUT 900 PROCESSORS 2
 
 # A filled rig's restart as the start of runs with other materials (the diagnosis's packings).
 beltsim_test(rig_packing_test SOURCES rig_packing_test.cc LIBS beltsim_rig)
+
+# ParaView itself reads the pieces of a run on 2 ranks (where pvpython is installed).
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+  add_test(NAME rig_ranks_paraview
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_reads_rank_pieces.sh $<TARGET_FILE:beltsim>
+            ${MPIEXEC_EXECUTABLE} ${PVPYTHON} ${PROJECT_SOURCE_DIR}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(rig_ranks_paraview PROPERTIES TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
