@@ -4,6 +4,7 @@
 #include "app/world_decomposition.h"
 #include "dem/sensors/contact_monitor.h"
 #include "dem/system/interrupt.h"
+#include "dem/system/restart.h"
 #include "output/atomic_file.h"
 #include "output/dem_snapshots.h"
 #include "output/hdf5_file.h"
@@ -79,14 +80,6 @@ theory::WedgePadPressures RigCommand::kh_pressures(double bulk_density) const
       case_.pads.length);
 }
 
-void RigCommand::check_ranks(int ranks) const
-{
-  if (ranks > 1 && (!case_.rig.restart_file.empty() || case_.rig.checkpoint_cycles > 0))
-    throw InputError("restart/file, restart/checkpoint interval: restart files are written and "
-                     "read on one MPI rank only, not " +
-                     std::to_string(ranks) + " (leave both empty / 0 on ranks)");
-}
-
 nlohmann::json RigCommand::run(const RunContext& context)
 {
   // Held to the end: Ctrl-C stops the simulation, never the writing of what it measured.
@@ -117,22 +110,31 @@ void RigCommand::simulate(const RunContext& context, std::ostream& log)
       &sim.dem().add_sensor(std::make_unique<dem::ContactMonitor>(snapshots_.series_interval));
   log << "rig: " << case_.material.name << ", " << context.ranks << " ranks x " << threads_
       << " threads\n";
-  // On ranks each holds only its slab's particles; restart files are serial (check_ranks).
-  const auto write_restart = [this, dir = context.output_dir, serial = context.ranks == 1] {
-    if (!serial)
-      return;
-    std::ostringstream state(std::ios::binary);
-    sim_->write_restart(state);
-    output::write_file_atomically(dir / "restart.bin", state.str());
+  // Every rank takes part (dem::write_restart gathers their particles); rank 0 writes the file.
+  // A failure on one rank, rank 0's disk full, stops all (dem::agree_on_errors).
+  const auto write_restart = [this, dir = context.output_dir, rank = context.rank] {
+    dem::agree_on_errors(sim_->dem(), [&] {
+      std::ostringstream state(std::ios::binary);
+      sim_->write_restart(state);
+      if (rank == 0)
+        output::write_file_atomically(dir / "restart.bin", state.str());
+    });
   };
   bool filled = true;
   if (case_.rig.restart_file.empty()) {
     filled = sim.fill();
   } else {
-    std::ifstream in(case_.rig.restart_file, std::ios::binary);
-    if (!in)
-      throw InputError("restart/file: cannot open '" + case_.rig.restart_file + "'");
-    sim.read_restart(in);
+    // Every rank reads the file; one it does not fit is bad input on all of them alike.
+    try {
+      dem::agree_on_errors(sim.dem(), [&] {
+        std::ifstream in(case_.rig.restart_file, std::ios::binary);
+        if (!in)
+          throw std::runtime_error("cannot open it");
+        sim.read_restart(in);
+      });
+    } catch (const std::exception& error) {
+      throw InputError("restart/file '" + case_.rig.restart_file + "': " + error.what());
+    }
     log << "rig: continuing from " << case_.rig.restart_file << " at t = " << sim.dem().time()
         << " s, cycle " << sim.cycles_run() << "\n";
   }
@@ -145,8 +147,7 @@ void RigCommand::simulate(const RunContext& context, std::ostream& log)
   cycles_before_ = sim.cycles_run();
   finished_ = filled && sim.oscillate();
   if (!finished_)
-    log << "rig: interrupted; writing what was measured"
-        << (context.ranks == 1 ? " and restart.bin\n" : "\n");
+    log << "rig: interrupted; writing what was measured and restart.bin\n";
   write_restart(); // to continue or extend the run (restart/file)
   if (!filled)
     throw std::runtime_error("rig: interrupted while filling; restart.bin holds the DEM state, "

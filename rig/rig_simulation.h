@@ -87,7 +87,9 @@ public:
   // Restart files: the rig's own state (oscillation start, fill report) followed by the DEM
   // state with its sensors (dem::write_restart).  Written during or after the oscillation;
   // read_restart() then takes the place of fill(), and oscillate() runs the cycles that remain
-  // of measurement.cycles, bit-identically to an uninterrupted run.
+  // of measurement.cycles, bit-identically to an uninterrupted run (of another rank count: with
+  // the same physics).  On ranks as dem::write_restart / read_restart: writing is collective and
+  // rank 0's stream holds the file; every rank reads the whole file.
   void write_restart(std::ostream& out);
   void read_restart(std::istream& in);
   // During oscillate(), calls `write` after every `cycles` cycles (0: never).

@@ -101,6 +101,14 @@ public:
     read(s.data(), s.size());
     return s;
   }
+  // Passes over a string (a block another reader needs) without reading it into memory.
+  void skip_string()
+  {
+    const std::size_t n = checked_length(1);
+    in_.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+    if (!in_)
+      throw std::runtime_error("restart file truncated");
+  }
   // Throws unless the next tag is `tag`.
   void expect_tag(const std::string& tag)
   {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -80,18 +82,76 @@ void SlabDecomposition::sum(std::span<double> values) const
   exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_SUM);
 }
 
-void SlabDecomposition::balance(const ParticleStore& p)
+std::vector<double> SlabDecomposition::bin_counts(std::span<const double> x) const
 {
   // 64 bins per slab resolve a slab's count to a few per cent of it for any packing that is
   // not concentrated in a few bins.
   std::vector<double> counts(64 * static_cast<std::size_t>(ranks_), 0.0);
   const double lo = bounds_.front(), scale = counts.size() / (bounds_.back() - lo);
-  for (std::size_t i = 0; i < p.n_owned(); ++i) {
-    const double bin = std::floor((p.x[i].x() - lo) * scale);
+  for (const double xi : x) {
+    const double bin = std::floor((xi - lo) * scale);
     counts[static_cast<std::size_t>(std::clamp(bin, 0.0, counts.size() - 1.0))] += 1.0;
   }
+  return counts;
+}
+
+void SlabDecomposition::balance(const ParticleStore& p)
+{
+  std::vector<double> x(p.n_owned());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = p.x[i].x();
+  std::vector<double> counts = bin_counts(x);
   sum(counts);
   bounds_ = balanced_faces(bounds_, counts, halo_width_);
+}
+
+void SlabDecomposition::split(std::span<const double> x, double halo)
+{
+  bounds_ = balanced_faces(bounds_, bin_counts(x), halo);
+}
+
+std::vector<std::string> SlabDecomposition::gather(const std::string& bytes) const
+{
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("restart file: a rank's part exceeds 2 GiB (use more ranks)");
+  const int size = static_cast<int>(bytes.size());
+  std::vector<int> sizes(rank_ == 0 ? ranks_ : 0), offsets(sizes.size(), 0);
+  MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, exchange_.comm());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < sizes.size(); ++r) {
+    if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw std::runtime_error("restart file: the ranks' parts exceed 2 GiB");
+    offsets[r] = static_cast<int>(total);
+    total += static_cast<std::size_t>(sizes[r]);
+  }
+  std::string all(total, '\0');
+  MPI_Gatherv(bytes.data(), size, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
+              exchange_.comm());
+  std::vector<std::string> parts;
+  for (std::size_t r = 0; r < sizes.size(); ++r)
+    parts.push_back(all.substr(static_cast<std::size_t>(offsets[r]), sizes[r]));
+  return parts;
+}
+
+void SlabDecomposition::write_state(OutputArchive& out) const
+{
+  out.put_vector(bounds_);
+  out.put<std::int64_t>(rebuilds_);
+  out.put(halo_width_);
+}
+
+void SlabDecomposition::read_state(InputArchive& in)
+{
+  std::vector<double> faces;
+  in.get_vector(faces, bounds_.size(), "slab faces");
+  if (faces.front() != bounds_.front() || faces.back() != bounds_.back())
+    throw std::runtime_error("restart file does not match the scene: its slabs span x = " +
+                             std::to_string(faces.front()) + " to " + std::to_string(faces.back()) +
+                             " m, the scene's " + std::to_string(bounds_.front()) + " to " +
+                             std::to_string(bounds_.back()) + " m");
+  bounds_ = std::move(faces);
+  rebuilds_ = in.get<std::int64_t>();
+  halo_width_ = in.get<double>();
 }
 
 void SlabDecomposition::migrate(ParticleStore& p, std::vector<VerletList::Entry>& pair_history)

@@ -6,6 +6,7 @@
 #include "dem/system/domain_decomposition.h"
 
 #include <mpi.h>
+#include <string>
 #include <vector>
 
 namespace beltsim::dem::mpi {
@@ -38,11 +39,20 @@ public:
   double slab_upper() const { return bounds_[rank_ + 1]; }
   // In MPI: exchanges and reductions.
   double communication_seconds() const override { return exchange_.seconds(); }
+  // MPI_Gatherv of the bytes.
+  std::vector<std::string> gather(const std::string& bytes) const override;
+  // Faces, rebuild counter and halo width: the balancer then moves the faces at the same
+  // rebuilds as the run that wrote them.
+  void write_state(OutputArchive& out) const override;
+  void read_state(InputArchive& in) override;
+  void split(std::span<const double> x, double halo) override;
 
 private:
   int owner(double x) const;
   // Moves the inner faces to equal particle counts; collective.
   void balance(const ParticleStore& p);
+  // The particles at `x` in 64 equal bins per slab between the outer faces.
+  std::vector<double> bin_counts(std::span<const double> x) const;
   // The side towards rank `to` (the shorter way round when periodic).
   Side side_towards(int to) const;
 

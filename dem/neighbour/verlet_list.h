@@ -70,6 +70,12 @@ public:
     PairHistory h;
   };
   std::vector<Entry> touching_entries(const ParticleStore& p) const;
+  // The touching pairs' history as the next build() will see it: a pending one if given (a
+  // restart just read, particles just edited), else the list's.
+  std::vector<Entry> current_history(const ParticleStore& p) const
+  {
+    return pending_given_ ? pending_ : touching_entries(p);
+  }
   // History to be matched by the next build() (replaces what the current list holds).
   void set_pending_history(std::vector<Entry> entries);
   // Between capture_history() and build(): the captured history, taken out so that a domain

@@ -28,13 +28,14 @@ void PressurePad::record(const SensorContext& c)
     if (contains(r.reference_point))
       force += r.normal_force;
   });
+  // Summed every step, not at sampling: the interval's impulse so far is then the same on every
+  // rank, and a restart file (which holds rank 0's) can continue on any rank count.
+  c.sum_over_ranks({&force, 1});
   force_time_ += force * c.dt;
   elapsed_ += c.dt;
   if (elapsed_ >= s_.interval * (1.0 - 1e-9)) {
-    double impulse = force_time_;
-    c.sum_over_ranks({&impulse, 1});
     pressure_.time.push_back(c.time);
-    pressure_.value.push_back(impulse / (elapsed_ * s_.length_u * s_.length_v));
+    pressure_.value.push_back(force_time_ / (elapsed_ * s_.length_u * s_.length_v));
     force_time_ = elapsed_ = 0.0;
   }
 }

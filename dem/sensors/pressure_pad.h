@@ -34,7 +34,8 @@ public:
 private:
   PressurePadSettings s_;
   TimeSeries pressure_;
-  double force_time_ = 0.0; // integral of the normal force over the current interval [N s]
+  // Integral over the current interval of the normal force, of all ranks [N s].
+  double force_time_ = 0.0;
   double elapsed_ = 0.0;
 };
 

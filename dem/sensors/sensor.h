@@ -12,8 +12,10 @@
 namespace beltsim::dem {
 
 // What a sensor sees at the end of a step.  Sensors read the owned particles and the wall
-// contact records only; under a domain decomposition each rank accumulates its own and the
-// sensor sums over the ranks (sum_over_ranks, collective) what it is about to store.
+// contact records only; under a domain decomposition each rank sees its own, and the sensor sums
+// over the ranks (sum_over_ranks, collective) before it accumulates or stores: a sensor's state
+// must be the same on every rank, since a restart file keeps one copy (dem::write_restart
+// checks).
 struct SensorContext
 {
   double time;

@@ -36,6 +36,7 @@ public:
   // Serial without one, and with one of a single rank.
   void set_decomposition(std::unique_ptr<DomainDecomposition> d);
   const DomainDecomposition* decomposition() const { return domain_.get(); }
+  DomainDecomposition* decomposition() { return domain_.get(); }
   // True when the particles are spread over more than one rank.
   bool distributed() const { return domain_ && domain_->ranks() > 1; }
   // Removes the owned particles whose flag is false (e.g. those above a target fill surface),

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "dem/core/binary_archive.h"
 #include "dem/core/vec3.h"
 #include "dem/neighbour/verlet_list.h"
 #include "dem/particles/particle_store.h"
@@ -8,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace beltsim::dem {
@@ -17,8 +19,8 @@ namespace beltsim::dem {
 // (dem/mpi/slab_decomposition.h), cuts the conveyor axis x into slabs, one per MPI rank; this
 // interface keeps MPI out of the DEM core, which then builds and tests without an MPI runtime.
 //
-// All functions but rank(), ranks() and owns() are collective: every rank calls them, in the
-// same order.
+// All functions but rank(), ranks(), owns() and those of the restart state (write_state,
+// read_state, split) are collective: every rank calls them, in the same order.
 class DomainDecomposition
 {
 public:
@@ -48,6 +50,17 @@ public:
 
   // Wall-clock seconds this rank has spent communicating so far.
   virtual double communication_seconds() const = 0;
+
+  // Restart files (restart.h).  Every rank's `bytes`, in rank order, on rank 0; empty on the
+  // others.
+  virtual std::vector<std::string> gather(const std::string& bytes) const = 0;
+  // What the decomposition adds to the particles' state (its faces and balancing counters),
+  // the same on every rank; read_state() takes the state of as many ranks as this one.
+  virtual void write_state(OutputArchive& out) const = 0;
+  virtual void read_state(InputArchive& in) = 0;
+  // On a restart from another rank count, where every rank sees every particle's x: faces that
+  // give the ranks equal counts, each slab at least `halo` wide.
+  virtual void split(std::span<const double> x, double halo) = 0;
 };
 
 // Thrown by every rank alike when the scene is too short along x for the rank count: a slab

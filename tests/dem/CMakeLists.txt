@@ -48,3 +48,14 @@ foreach(np 1 2 3)
     PROCESSORS ${np}
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+
+# Restart files on ranks: written on 2 of the 3 ranks, continued on 2, 3 and 1.
+add_executable(dem_mpi_restart_on_ranks_test mpi/restart_on_ranks_test.cc mpi/mpi_gtest_main.cc)
+target_link_libraries(dem_mpi_restart_on_ranks_test PRIVATE beltsim_dem_mpi GTest::gtest)
+target_include_directories(dem_mpi_restart_on_ranks_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME dem_mpi_restart_on_ranks_test
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+    $<TARGET_FILE:dem_mpi_restart_on_ranks_test>)
+set_tests_properties(dem_mpi_restart_on_ranks_test PROPERTIES
+  PROCESSORS 3
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

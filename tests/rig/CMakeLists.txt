@@ -30,3 +30,13 @@ add_dependencies(rig_ranks_test beltsim)
 add_test(NAME rig_ranks COMMAND rig_ranks_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(rig_ranks PROPERTIES TIMEOUT 900 PROCESSORS 2
   ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Restart files of the rig on ranks: written on 2, continued on 2, 3 and serially.
+add_executable(rig_restart_ranks_test rig_restart_ranks_test.cc)
+target_link_libraries(rig_restart_ranks_test PRIVATE beltsim_run_process GTest::gtest_main)
+target_compile_definitions(rig_restart_ranks_test PRIVATE
+  BELTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BELTSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(rig_restart_ranks_test beltsim)
+add_test(NAME rig_restart_ranks COMMAND rig_restart_ranks_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(rig_restart_ranks PROPERTIES TIMEOUT 900 PROCESSORS 2
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

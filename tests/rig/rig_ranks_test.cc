@@ -117,7 +117,7 @@ TEST_F(RigOnRanks, OnlyRankZeroWritesAndSnapshotsArePiecesPerRank)
   const std::string dir = "test-output/rig_ranks_np2/";
   for (const char* f : {"summary.json", "rig.h5", "pads.csv", "parameters.prm"})
     EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;
-  EXPECT_FALSE(std::filesystem::exists(dir + "restart.bin")); // restart files are serial
+  EXPECT_TRUE(std::filesystem::exists(dir + "restart.bin")); // gathered from both ranks
 }
 
 // The cheap checks: a short fill only, or nothing run at all.
@@ -150,13 +150,6 @@ TEST(RigOnRanksInput, AnOutputFolderRankZeroCannotMakeStopsEveryRank)
   std::ofstream(file) << "not a folder\n";
   // Before the fix, the other ranks waited for the folder's name forever (ctest's timeout).
   expect_bad_input("", file + "/out", 3, {"--output: cannot create directory"});
-}
-
-TEST(RigOnRanksInput, RestartFilesAreRefusedOnRanks)
-{
-  expect_bad_input("--set \"restart/checkpoint interval=1\"", fresh_directory("rig_ranks_restart"),
-                   2, {"restart/checkpoint interval"});
-  EXPECT_FALSE(std::filesystem::exists("test-output/rig_ranks_restart/parameters.prm"));
 }
 
 TEST(RigOnRanksInput, CtrlCOnOneRankStopsAllAfterTheSameStepAndWrites)

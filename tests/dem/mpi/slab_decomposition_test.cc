@@ -5,6 +5,7 @@
 #include "dem/sensors/pressure_pad.h"
 #include "dem/system/dem_system.h"
 #include "dem/system/run_control.h"
+#include "mpi_test_helpers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,40 +19,10 @@ namespace {
 
 const double r = 2.5e-3;
 
-int world_size()
-{
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-bool rank_zero()
-{
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank == 0;
-}
-
-// `balance_every`: neighbour rebuilds between moves of the slab faces (0: equal slabs).
-const mpi::SlabDecomposition& decompose(DemSystem& dem, double x_lower, double x_upper,
-                                        int balance_every = 0)
-{
-  dem.set_decomposition(std::make_unique<mpi::SlabDecomposition>(
-      MPI_COMM_WORLD, x_lower, x_upper, dem.settings().periodic_x, balance_every));
-  return static_cast<const mpi::SlabDecomposition&>(*dem.decomposition());
-}
-
-// A field of the owned particles gathered on every rank, indexed by id (zero for absent ids).
-std::vector<Vec3> gather_by_id(const DemSystem& dem, const std::vector<Vec3>& field,
-                               std::size_t n_ids)
-{
-  std::vector<Vec3> out(n_ids, Vec3::Zero());
-  for (std::size_t i = 0; i < dem.particles().n_owned(); ++i)
-    out[dem.particles().id[i]] = field[i];
-  MPI_Allreduce(MPI_IN_PLACE, out.data()->data(), static_cast<int>(3 * n_ids), MPI_DOUBLE, MPI_SUM,
-                MPI_COMM_WORLD);
-  return out;
-}
+using test::decompose;
+using test::gather_by_id;
+using test::rank_zero;
+using test::world_size;
 
 // A cohesive doublet lying along x, spinning about z while drifting along x, in a periodic
 // domain of length 0.03 m (one halo of 5.2 mm fits into a slab on up to five ranks) or in open
