@@ -209,5 +209,38 @@ TEST_F(RestartOnRanks, AFailureOnOneRankReachesEveryRank)
   EXPECT_EQ(dem.sum_over_ranks(1.0), 3.0);
 }
 
+// A sensor whose state is its rank's own (as a pad's partial impulse was): one copy of it in a
+// file would restart the other ranks wrong.
+class PerRankSensor final : public Sensor
+{
+public:
+  explicit PerRankSensor(int rank) : rank_(rank) {}
+  std::string name() const override { return "per rank"; }
+  void record(const SensorContext&) override {}
+  std::vector<const TimeSeries*> series() const override { return {}; }
+  void write_state(OutputArchive& out) const override { out.put(rank_); }
+  void read_state(InputArchive& in) override { rank_ = in.get<int>(); }
+
+private:
+  int rank_;
+};
+
+TEST_F(RestartOnRanks, ASensorWhoseStateDiffersBetweenRanksIsRefusedOnEveryRank)
+{
+  DemSystem dem = scene_on(MPI_COMM_WORLD);
+  dem.add_sensor(std::make_unique<PerRankSensor>(dem.decomposition()->rank()));
+  dem.run(10);
+  std::ostringstream out(std::ios::binary);
+  try {
+    write_restart(dem, out);
+    ADD_FAILURE() << "written";
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("sensor 'per rank'"), std::string::npos)
+        << error.what();
+    EXPECT_EQ(std::string(error.what()).find("floor pad"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(dem.sum_over_ranks(1.0), 3.0); // every rank threw: they are still in step
+}
+
 } // namespace
 } // namespace beltsim::dem
