@@ -59,7 +59,8 @@ void RigParameters::declare(dealii::ParameterHandler& prm)
   prm.declare_entry("file", "", dealii::Patterns::Anything(),
                     "A restart.bin of an earlier run of the same case to continue from, up to "
                     "measurement/cycles in all; empty: a fresh run.  Every run writes restart.bin "
-                    "when it ends or is interrupted after the fill.");
+                    "when it ends or is interrupted after the fill.  On the rank count that wrote "
+                    "it the run continues bit-identically, on any other with the same physics.");
   declare_quantity(prm, "checkpoint interval", "0", Integer(0, 100000), "cycle",
                    "Also write restart.bin after every so many cycles; 0: only at the end.");
   prm.leave_subsection();
