@@ -203,7 +203,8 @@ int run(const std::vector<std::string>& argv)
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   if (ranks > 1 && !command->runs_on_ranks())
     throw InputError("beltsim " + command->name() + " runs on one MPI rank, not " +
-                     std::to_string(ranks) + " (on ranks: beltsim bench, beltsim rig)");
+                     std::to_string(ranks) +
+                     " (on ranks: beltsim bench, beltsim rig, beltsim span)");
   command->check_ranks(ranks);
 
   // Only now, with the input known good, is anything written, by rank 0 alone.

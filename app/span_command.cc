@@ -2,6 +2,7 @@
 
 #include "app/input_error.h"
 #include "app/parameters/fill_parameters.h"
+#include "app/world_decomposition.h"
 #include "dem/system/interrupt.h"
 #include "output/atomic_file.h"
 #include "output/dem_snapshots.h"
@@ -74,6 +75,8 @@ double switch_fraction(const std::vector<double>& value, double reference, doubl
 {
   const std::vector<double> s = smoothed(value);
   const std::size_t n = s.size();
+  if (n == 0) // stopped before the first window
+    return -1.0;
   const std::size_t low = std::min_element(s.begin(), s.end()) - s.begin();
   if (!(s[low] < reference - band) || !(*std::max_element(s.begin(), s.end()) > reference + band))
     return -1.0;
@@ -133,10 +136,22 @@ dem::MaterialTable SpanCommand::materials() const
                                   {{"belt", material_.belt_pair()}});
 }
 
+void SpanCommand::check_ranks(int ranks) const
+{
+  if (ranks > 1 && !coupling_.restart_file.empty())
+    throw InputError("restart/file: restart files are written and read on one MPI rank only, "
+                     "not " +
+                     std::to_string(ranks) + " (leave it empty on ranks)");
+}
+
 nlohmann::json SpanCommand::run(const RunContext& context)
 {
   dem::InterruptGuard interrupt;
+  std::ostream quiet(nullptr); // discards: only rank 0 prints
+  std::ostream& log = context.rank == 0 ? std::cerr : quiet;
   threads_ = dem_.apply_threads();
+  ranks_ = context.ranks;
+  const bool serial = context.ranks == 1;
   const auto sizes = dem::make_size_distribution(material_.size_distribution);
   coupling::SpanSettings s;
   s.belt = belt_.span;
@@ -150,10 +165,13 @@ nlohmann::json SpanCommand::run(const RunContext& context)
   s.probe_height = coupling_.probe_height;
   s.stress_sample_steps = coupling_.stress_sample_steps;
   s.pad_length = pads_.length;
-  coupling::SpanSimulation sim(s, dem_.settings, materials(), *sizes, &std::cerr);
-  std::cerr << "span: " << material_.name << ", a = " << s.belt.trough.length << " m x " << s.spans
-            << ", v = " << s.belt.operation.speed << " m/s, T = " << s.belt.operation.tension
-            << " N, " << threads_ << " threads, window " << sim.window_steps() << " steps\n";
+  coupling::SpanSimulation sim(s, dem_.settings, materials(), *sizes,
+                               context.rank == 0 ? &std::cerr : nullptr,
+                               world_decomposition(context));
+  log << "span: " << material_.name << ", a = " << s.belt.trough.length << " m x " << s.spans
+      << ", v = " << s.belt.operation.speed << " m/s, T = " << s.belt.operation.tension << " N, "
+      << context.ranks << " ranks x " << threads_ << " threads, window " << sim.window_steps()
+      << " steps" << (serial ? "" : "; no restart.bin on ranks") << "\n";
   const auto write_restart = [&sim, dir = context.output_dir] {
     std::ostringstream state(std::ios::binary);
     sim.write_restart(state);
@@ -164,19 +182,20 @@ nlohmann::json SpanCommand::run(const RunContext& context)
     if (!in)
       throw InputError("restart/file: cannot open '" + coupling_.restart_file + "'");
     sim.read_restart(in);
-    std::cerr << "span: continuing from " << coupling_.restart_file << " at iteration "
-              << sim.results().iterations + 1 << "\n";
+    log << "span: continuing from " << coupling_.restart_file << " at iteration "
+        << sim.results().iterations + 1 << "\n";
   }
-  sim.set_checkpoint(write_restart);
+  if (serial) // on ranks each holds only its slab's particles (check_ranks)
+    sim.set_checkpoint(write_restart);
   const bool finished = sim.run();
-  if (sim.iterating())
+  if (sim.iterating() && serial)
     write_restart(); // to continue or extend the run (restart/file)
-  else if (!finished)
-    std::cerr << "span: interrupted before the coupling iterations; no restart file (a fill "
-                 "cannot be continued)\n";
+  else if (!finished && !sim.iterating())
+    log << "span: interrupted before the coupling iterations; no restart file (a fill cannot be "
+           "continued)\n";
   const coupling::SpanResults& r = sim.results();
-  std::cerr << "span: fill " << r.fill.particles << " particles, " << r.fill.mass
-            << " kg, bulk density " << r.fill.bulk_density << " kg/m^3\n";
+  log << "span: fill " << r.fill.particles << " particles, " << r.fill.mass << " kg, bulk density "
+      << r.fill.bulk_density << " kg/m^3\n";
   const nlohmann::json summary = summarise(sim, finished);
   write(context, sim, summary);
   return summary;
@@ -243,6 +262,9 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
                        {"midspan_sag_m", h.midspan_sag},
                        {"dem_s", h.dem_seconds},
                        {"fe_s", h.fe_seconds}});
+  // Over the ranks (collective: every rank summarises).
+  const auto dropped = static_cast<std::size_t>(
+      sim.dem().sum_over_ranks(static_cast<double>(sim.dem().wall_contacts_dropped())));
   const char* mode = s.coupling.mode == coupling::CouplingMode::steady      ? "steady"
                      : s.coupling.mode == coupling::CouplingMode::staggered ? "staggered"
                                                                             : "rigid";
@@ -258,7 +280,7 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"bulk_density", r.fill.bulk_density},
       {"particles_lost", r.particles_lost},
       {"particles_spilled_in_fill", r.fill.lost},
-      {"wall_contacts_dropped", sim.dem().wall_contacts_dropped()},
+      {"wall_contacts_dropped", dropped},
       {"idler_spacing_m", a},
       {"spans", s.spans},
       {"belt_speed_m_s", v},
@@ -309,7 +331,7 @@ nlohmann::json SpanCommand::summarise(const coupling::SpanSimulation& sim, bool 
       {"vdi2341_centre_roll_share", 0.5 + 0.005 * s.belt.trough.wing_angle * degrees_per_radian},
       {"history", history},
       {"threads", threads_},
-      {"ranks", 1}, // the span runs on one MPI rank (Command::runs_on_ranks)
+      {"ranks", ranks_},
       {"neighbour_rebuilds", sim.dem().neighbour_rebuilds()},
       {"dem_steps", sim.dem().step_count()},
       {"dem_s", r.dem_seconds},
@@ -324,6 +346,29 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
   const auto& dir = context.output_dir;
   const coupling::SpanResults& r = sim.results();
   const coupling::SpanProfiles& p = r.profiles;
+  // ParaView: the DEM particles and belt wall at the last step, and the particles with the K of
+  // their bin and side (Point Gaussian by radius); on ranks the particles one piece per rank.
+  dem::DemSystem& dem = sim.dem();
+  const dem::SensorContext now = dem.sensor_context();
+  output::DemSnapshots snapshots(dir, 0.0);
+  snapshots.write(now);
+  output::VtuGrid grid = output::particle_grid(dem.particles());
+  if (!p.x.empty()) { // a run stopped before its first window has no K
+    output::VtuArray k{"K of bin and wing [-]", 1, {}};
+    const double a = sim.settings().belt.trough.length;
+    for (std::size_t i = 0; i < dem.particles().n_owned(); ++i) {
+      const dem::Vec3& x = dem.particles().x[i];
+      const std::size_t b =
+          std::min(p.x.size() - 1, static_cast<std::size_t>(sim.motion().lab_x(x.x(), dem.time()) /
+                                                            a * static_cast<double>(p.x.size())));
+      k.values.push_back(p.lateral_ratio[x.y() < 0.0 ? 0 : 1][b]);
+    }
+    grid.point_data.push_back(std::move(k));
+  }
+  output::write_particle_pieces(dir, "span_particles", grid, now.decomposition);
+  if (context.rank != 0)
+    return;
+
   output::Hdf5File h5(dir / "span.h5");
   h5.write("/profiles/x", p.x, "m");
   for (int w = 0; w < 2; ++w) {
@@ -376,27 +421,9 @@ void SpanCommand::write(const RunContext& context, coupling::SpanSimulation& sim
   h5.write("/history/relaxation", om, "-");
   h5.commit();
 
-  // ParaView: the FE belt, and the DEM particles and belt wall at the last step.
+  // ParaView: the FE belt.
   if (sim.settings().coupling.mode != coupling::CouplingMode::rigid)
     sim.belt().write_vtu(dir.string(), "belt");
-  dem::DemSystem& dem = sim.dem();
-  output::DemSnapshots snapshots(dir, 0.0);
-  snapshots.write({dem.time(), dem.settings().time_step, dem.particles(), dem.walls(),
-                   dem.wall_contacts(), dem.pair_contacts(), dem.wall_contact_count(),
-                   dem.contact_power()});
-  // The particles with the K of their bin and side, for ParaView (Point Gaussian by radius).
-  output::VtuGrid grid = output::particle_grid(dem.particles());
-  output::VtuArray k{"K of bin and wing [-]", 1, {}};
-  const double a = sim.settings().belt.trough.length;
-  for (std::size_t i = 0; i < dem.particles().n_owned(); ++i) {
-    const dem::Vec3& x = dem.particles().x[i];
-    const std::size_t b =
-        std::min(p.x.size() - 1, static_cast<std::size_t>(sim.motion().lab_x(x.x(), dem.time()) /
-                                                          a * static_cast<double>(p.x.size())));
-    k.values.push_back(p.lateral_ratio[x.y() < 0.0 ? 0 : 1][b]);
-  }
-  grid.point_data.push_back(std::move(k));
-  output::write_vtu(dir / "span_particles.vtu", grid);
   output::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   output::run_plot_script(
       "plot_span.py", {(dir / "span.h5").string(), dir.string()},

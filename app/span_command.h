@@ -29,10 +29,13 @@ public:
   void declare_parameters(dealii::ParameterHandler& prm) const override;
   void parse_parameters(dealii::ParameterHandler& prm) override;
   nlohmann::json run(const RunContext& context) override;
+  bool runs_on_ranks() const override { return true; }
+  void check_ranks(int ranks) const override;
 
 private:
   dem::MaterialTable materials() const;
   nlohmann::json summarise(const coupling::SpanSimulation& sim, bool finished) const;
+  // The outputs: the DEM's particles on every rank (a piece each), the rest on rank 0.
   void write(const RunContext& context, coupling::SpanSimulation& sim,
              const nlohmann::json& summary) const;
 
@@ -43,7 +46,7 @@ private:
   CouplingParameters coupling_{};
   DemParameters dem_{};
   trough::FillSettings fill_{};
-  int threads_ = 0;
+  int threads_ = 0, ranks_ = 1;
 };
 
 } // namespace beltsim::app

@@ -13,19 +13,55 @@ BeltLoadSampler::BeltLoadSampler(const BeltWall& wall, const BeltWaveMotion& mot
       fe_columns_(fe.n_across), fe_rows_(fe.n_along - 1), gravity_(gravity), bins_(bins),
       n_across_(static_cast<std::size_t>(std::ceil(bins.across_length / bins.across_width - 1e-9)))
 {
-  impulse_.assign(fe.n_vertices(), dem::Vec3::Zero());
-  for (auto& w : wing_)
-    w.assign(bins_.along * static_cast<std::size_t>(wall.spans()) * n_across_, 0.0);
+  for (Sums* sums : {&sums_, &unsummed_}) {
+    sums->impulse.assign(fe.n_vertices(), dem::Vec3::Zero());
+    for (auto& w : sums->wing)
+      w.assign(bins_.along * static_cast<std::size_t>(wall.spans()) * n_across_, 0.0);
+  }
+}
+
+void BeltLoadSampler::Sums::clear()
+{
+  std::fill(impulse.begin(), impulse.end(), dem::Vec3::Zero());
+  for (auto& w : wing)
+    std::fill(w.begin(), w.end(), 0.0);
+  belt_work = absorbed_work = gravity_work = 0.0;
+  belt_impulse.setZero();
+}
+
+std::vector<double> BeltLoadSampler::Sums::flat() const
+{
+  std::vector<double> out;
+  out.reserve(3 * impulse.size() + wing[0].size() + wing[1].size() + 6);
+  for (const dem::Vec3& v : impulse)
+    out.insert(out.end(), {v.x(), v.y(), v.z()});
+  for (const auto& w : wing)
+    out.insert(out.end(), w.begin(), w.end());
+  out.insert(out.end(), {belt_work, absorbed_work, gravity_work, belt_impulse.x(), belt_impulse.y(),
+                         belt_impulse.z()});
+  return out;
+}
+
+void BeltLoadSampler::Sums::add_flat(const std::vector<double>& values)
+{
+  auto next = values.begin();
+  for (dem::Vec3& v : impulse)
+    for (int d = 0; d < 3; ++d)
+      v[d] += *next++;
+  for (auto& w : wing)
+    for (double& x : w)
+      x += *next++;
+  for (double* x : {&belt_work, &absorbed_work, &gravity_work})
+    *x += *next++;
+  for (int d = 0; d < 3; ++d)
+    belt_impulse[d] += *next++;
 }
 
 void BeltLoadSampler::reset()
 {
   duration_ = 0.0;
-  std::fill(impulse_.begin(), impulse_.end(), dem::Vec3::Zero());
-  for (auto& w : wing_)
-    std::fill(w.begin(), w.end(), 0.0);
-  belt_work_ = absorbed_work_ = gravity_work_ = 0.0;
-  belt_impulse_.setZero();
+  sums_.clear();
+  unsummed_.clear();
 }
 
 double BeltLoadSampler::up_wing(const dem::Vec3& p, int& wing) const
@@ -44,12 +80,15 @@ double BeltLoadSampler::up_wing(const dem::Vec3& p, int& wing) const
 void BeltLoadSampler::record(const dem::SensorContext& c)
 {
   duration_ += c.dt;
-  absorbed_work_ -= c.contact_power * c.dt;
+  // Serial: straight into the window's sums.  On ranks apart, until window() sums the ranks'.
+  ranks_ = c.decomposition;
+  Sums& sums = ranks_ ? unsummed_ : sums_;
+  sums.absorbed_work -= c.contact_power * c.dt;
   // A bed that still compacts (or swells) turns potential energy into dissipation.
   double gravity_power = 0.0;
   for (std::size_t i = 0; i < c.particles.n_owned(); ++i)
     gravity_power += c.particles.mass[i] * gravity_.dot(c.particles.v[i]);
-  gravity_work_ += gravity_power * c.dt;
+  sums.gravity_work += gravity_power * c.dt;
   const dem::TriangleMesh& mesh = c.walls.mesh(wall_id_);
   const double a = wall_.period(), row = a / static_cast<double>(fe_rows_);
   const double bin_x = a / static_cast<double>(bins_.along);
@@ -58,8 +97,8 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
     if (r.wall != wall_id_)
       return;
     const dem::Vec3 on_belt = -r.force;
-    belt_work_ += r.force.dot(r.wall_velocity) * c.dt;
-    belt_impulse_ += on_belt * c.dt;
+    sums.belt_work += r.force.dot(r.wall_velocity) * c.dt;
+    sums.belt_impulse += on_belt * c.dt;
     // To the FE vertices: barycentric across the triangle, linear between the FE rows that
     // enclose each corner's lab-frame position.
     const std::array<int, 3>& tri = mesh.triangle(static_cast<std::size_t>(r.triangle));
@@ -69,8 +108,8 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
       const std::size_t i0 = static_cast<std::size_t>(f) % fe_rows_, i1 = (i0 + 1) % fe_rows_;
       const double t = f - std::floor(f), w = r.bary[k] * c.dt;
       const std::size_t j = wall_.column(v);
-      impulse_[i0 * fe_columns_ + j] += (1.0 - t) * w * on_belt;
-      impulse_[i1 * fe_columns_ + j] += t * w * on_belt;
+      sums.impulse[i0 * fe_columns_ + j] += (1.0 - t) * w * on_belt;
+      sums.impulse[i1 * fe_columns_ + j] += t * w * on_belt;
     }
     int wing = 0;
     const double s = up_wing(r.reference_point, wing);
@@ -79,12 +118,18 @@ void BeltLoadSampler::record(const dem::SensorContext& c)
     const double x = motion_.box_x(r.reference_point.x(), c.time);
     const std::size_t ix = std::min(box_bins - 1, static_cast<std::size_t>(x / bin_x));
     const std::size_t is = static_cast<std::size_t>(s / bins_.across_width);
-    wing_[static_cast<std::size_t>(wing)][ix * n_across_ + is] += r.normal_force * c.dt;
+    sums.wing[static_cast<std::size_t>(wing)][ix * n_across_ + is] += r.normal_force * c.dt;
   });
 }
 
-BeltLoadWindow BeltLoadSampler::window() const
+BeltLoadWindow BeltLoadSampler::window()
 {
+  if (ranks_) {
+    std::vector<double> booked = unsummed_.flat();
+    ranks_->sum(booked);
+    sums_.add_flat(booked);
+    unsummed_.clear();
+  }
   BeltLoadWindow w;
   w.duration = duration_;
   if (duration_ <= 0.0)
@@ -94,18 +139,18 @@ BeltLoadWindow BeltLoadSampler::window() const
   // nothing: the FE ties it to the first.
   const double per_span = inv / static_cast<double>(wall_.spans());
   w.loads.forces.assign((fe_rows_ + 1) * fe_columns_, Eigen::Vector3d::Zero());
-  for (std::size_t k = 0; k < impulse_.size() && k < fe_rows_ * fe_columns_; ++k)
-    w.loads.forces[k] = impulse_[k] * per_span;
+  for (std::size_t k = 0; k < sums_.impulse.size() && k < fe_rows_ * fe_columns_; ++k)
+    w.loads.forces[k] = sums_.impulse[k] * per_span;
   const double bin_area = wall_.period() / static_cast<double>(bins_.along) * bins_.across_width;
   for (int s = 0; s < 2; ++s) {
-    w.wing_pressure[s].resize(wing_[s].size());
-    for (std::size_t k = 0; k < wing_[s].size(); ++k)
-      w.wing_pressure[s][k] = wing_[s][k] * inv / bin_area;
+    w.wing_pressure[s].resize(sums_.wing[s].size());
+    for (std::size_t k = 0; k < sums_.wing[s].size(); ++k)
+      w.wing_pressure[s][k] = sums_.wing[s][k] * inv / bin_area;
   }
-  w.belt_power = belt_work_ * inv;
-  w.absorbed_power = absorbed_work_ * inv;
-  w.gravity_power = gravity_work_ * inv;
-  w.belt_force = belt_impulse_ * inv;
+  w.belt_power = sums_.belt_work * inv;
+  w.absorbed_power = sums_.absorbed_work * inv;
+  w.gravity_power = sums_.gravity_work * inv;
+  w.belt_force = sums_.belt_impulse * inv;
   return w;
 }
 
@@ -128,28 +173,31 @@ BeltLoadWindow remainder(const BeltLoadWindow& whole, const BeltLoadWindow& part
   return r;
 }
 
+// The window's sums: a restart continues after a completed iteration, whose window was read (and
+// so summed over the ranks) whole; the next window starts afresh.
 void BeltLoadSampler::write_state(dem::OutputArchive& out) const
 {
   out.put(duration_);
-  out.put_vector(impulse_);
-  for (const auto& w : wing_)
+  out.put_vector(sums_.impulse);
+  for (const auto& w : sums_.wing)
     out.put_vector(w);
-  out.put(belt_work_);
-  out.put(absorbed_work_);
-  out.put(gravity_work_);
-  out.put(belt_impulse_);
+  out.put(sums_.belt_work);
+  out.put(sums_.absorbed_work);
+  out.put(sums_.gravity_work);
+  out.put(sums_.belt_impulse);
 }
 
 void BeltLoadSampler::read_state(dem::InputArchive& in)
 {
   duration_ = in.get<double>();
-  in.get_vector(impulse_, impulse_.size(), "belt load impulses");
-  for (auto& w : wing_)
+  in.get_vector(sums_.impulse, sums_.impulse.size(), "belt load impulses");
+  for (auto& w : sums_.wing)
     in.get_vector(w, w.size(), "wing pressure bins");
-  belt_work_ = in.get<double>();
-  absorbed_work_ = in.get<double>();
-  gravity_work_ = in.get<double>();
-  belt_impulse_ = in.get<dem::Vec3>();
+  sums_.belt_work = in.get<double>();
+  sums_.absorbed_work = in.get<double>();
+  sums_.gravity_work = in.get<double>();
+  sums_.belt_impulse = in.get<dem::Vec3>();
+  unsummed_.clear();
 }
 
 } // namespace beltsim::coupling

@@ -2,7 +2,8 @@
 // What the bulk solid does to the running belt, accumulated over a measuring window: the force on
 // every FE surface vertex (in the lab frame, where the FE solves), the wing pressure along the
 // span and up each wing, the power the belt puts into the material and the power the contacts
-// absorb.  A DEM sensor: it reads the belt's wall contacts after every step.
+// absorb.  A DEM sensor: it reads the belt's wall contacts after every step.  On MPI ranks each
+// rank books its own particles' contacts, and window() sums them over the ranks.
 
 #include "coupling/belt_wave_motion.h"
 #include "dem/sensors/sensor.h"
@@ -48,7 +49,10 @@ public:
 
   // Starts a new window.
   void reset();
-  BeltLoadWindow window() const;
+  // The window so far.  On ranks collective (every rank calls it at the same step): it first
+  // adds what the ranks booked since the last call, summed over them, to the window's sums, which
+  // are then the same on every rank.
+  BeltLoadWindow window();
   const WingBins& bins() const { return bins_; }
   std::size_t across_bins() const { return n_across_; }
 
@@ -62,6 +66,20 @@ private:
   // Lab-frame distance of a reference point up a wing from its junction, or < 0 off the wings.
   double up_wing(const dem::Vec3& reference_point, int& wing) const;
 
+  // What the contacts put into the window [N s, J].
+  struct Sums
+  {
+    std::vector<dem::Vec3> impulse;          // per FE vertex
+    std::array<std::vector<double>, 2> wing; // normal impulse per bin
+    double belt_work = 0.0, absorbed_work = 0.0, gravity_work = 0.0;
+    dem::Vec3 belt_impulse = dem::Vec3::Zero();
+
+    void clear();
+    // All of it as one run of doubles (for the sum over the ranks), and back added.
+    std::vector<double> flat() const;
+    void add_flat(const std::vector<double>& values);
+  };
+
   const BeltWall& wall_;
   const BeltWaveMotion& motion_;
   int wall_id_;
@@ -70,11 +88,11 @@ private:
   dem::Vec3 gravity_;
   WingBins bins_;
   std::size_t n_across_;
-  double duration_ = 0.0;
-  std::vector<dem::Vec3> impulse_;          // per FE vertex [N s]
-  std::array<std::vector<double>, 2> wing_; // normal impulse per bin [N s]
-  double belt_work_ = 0.0, absorbed_work_ = 0.0, gravity_work_ = 0.0;
-  dem::Vec3 belt_impulse_ = dem::Vec3::Zero();
+  double duration_ = 0.0; // every rank steps alike
+  Sums sums_;             // of the window (on ranks: up to the last window())
+  // On ranks: this rank's contacts since the last window(), and the ranks' reduction.
+  Sums unsummed_;
+  const dem::DomainDecomposition* ranks_ = nullptr;
 };
 
 } // namespace beltsim::coupling

@@ -85,6 +85,19 @@ void CoarseGrainedStress::sample(const dem::DemSystem& dem, const BeltWaveMotion
   ++samples_;
 }
 
+void CoarseGrainedStress::sum_over_ranks(const dem::DemSystem& dem)
+{
+  if (!dem.distributed())
+    return;
+  std::vector<double> values;
+  values.reserve(9 * sum_.size());
+  for (const dem::Mat3& s : sum_)
+    values.insert(values.end(), s.data(), s.data() + 9);
+  dem.sum_over_ranks(values);
+  for (std::size_t k = 0; k < sum_.size(); ++k)
+    sum_[k] = Eigen::Map<const dem::Mat3>(values.data() + 9 * k);
+}
+
 void CoarseGrainedStress::merge(const CoarseGrainedStress& other)
 {
   if (other.sum_.size() != sum_.size())

@@ -30,6 +30,10 @@ public:
   // step just taken (DemSystem::keep_pair_forces).
   void sample(const dem::DemSystem& dem, const BeltWaveMotion& motion);
   void reset();
+  // On MPI ranks each rank samples the contacts it computes (each pair and wall contact on one
+  // rank): sums the ranks' stresses, so that every rank holds those of all contacts.  Once, after
+  // the last sample (collective; nothing when serial).
+  void sum_over_ranks(const dem::DemSystem& dem);
   // Adds the samples of another accumulator over the same probes and bins.
   void merge(const CoarseGrainedStress& other);
   std::size_t samples() const { return samples_; }

@@ -65,21 +65,65 @@ dem::DemSettings span_dem_settings(dem::DemSettings d, const SpanSettings& s)
   return d;
 }
 
+// Rank 0's FE surface on every rank (collective): only rank 0 builds the FE belt.  Vertex
+// indices travel as doubles, exact far beyond any mesh's size.
+fem::BeltSurface shared_surface(fem::BeltSurface s, const dem::DomainDecomposition& ranks)
+{
+  double sizes[5] = {static_cast<double>(s.n_along), static_cast<double>(s.n_across),
+                     static_cast<double>(s.positions.size()),
+                     static_cast<double>(s.velocities.size()),
+                     static_cast<double>(s.triangles.size())};
+  ranks.broadcast(sizes, 0);
+  const auto size = [&](int k) { return static_cast<std::size_t>(sizes[k]); };
+  std::vector<double> values;
+  for (const auto* points : {&s.positions, &s.velocities})
+    for (const Eigen::Vector3d& x : *points)
+      values.insert(values.end(), {x.x(), x.y(), x.z()});
+  for (const auto& t : s.triangles)
+    for (std::size_t v : t)
+      values.push_back(static_cast<double>(v));
+  values.resize(3 * (size(2) + size(3) + size(4)));
+  ranks.broadcast(values, 0);
+  s.n_along = size(0);
+  s.n_across = size(1);
+  auto next = values.begin();
+  for (auto [points, n] : {std::pair{&s.positions, size(2)}, std::pair{&s.velocities, size(3)}}) {
+    points->resize(n);
+    for (Eigen::Vector3d& x : *points)
+      for (int d = 0; d < 3; ++d)
+        x[d] = *next++;
+  }
+  s.triangles.resize(size(4));
+  for (auto& t : s.triangles)
+    for (std::size_t& v : t)
+      v = static_cast<std::size_t>(*next++);
+  return s;
+}
+
 } // namespace
 
 SpanSimulation::SpanSimulation(const SpanSettings& s, const dem::DemSettings& dem,
                                const dem::MaterialTable& materials,
-                               const dem::SizeDistribution& sizes, std::ostream* progress)
+                               const dem::SizeDistribution& sizes, std::ostream* progress,
+                               const dem::MakeDecomposition& ranks)
     : s_(s), dem_(span_dem_settings(dem, s), materials), sizes_(sizes), top_(top_face_section(s)),
-      run_(dem_, progress, "span")
+      run_(dem_, progress, "span"), progress_(progress)
 {
   if (s_.spans < 1)
     throw std::invalid_argument("span/spans must be at least 1");
-  // The DEM is the material load; the FE adds only the belt's own weight.
+  if (ranks)
+    dem_.set_decomposition(
+        ranks(dem_.settings().domain_lower.x(), dem_.settings().domain_upper.x(), true));
+  // The DEM is the material load; the FE adds only the belt's own weight.  The FE is serial and
+  // its solves a small share of an iteration: rank 0 alone builds and solves it.
   s_.belt.load = fem::SpanLoad{};
-  belt_ = std::make_unique<fem::BeltSpan>(s_.belt);
-  results_.empty_roll_forces = belt_->roll_forces();
-  reference_ = belt_->reference_surface();
+  if (!dem_.distributed() || dem_.decomposition()->rank() == 0) {
+    belt_ = std::make_unique<fem::BeltSpan>(s_.belt);
+    results_.empty_roll_forces = belt_->roll_forces();
+    reference_ = belt_->reference_surface();
+  }
+  if (dem_.distributed())
+    reference_ = shared_surface(std::move(reference_), *dem_.decomposition());
   const double a = s_.belt.trough.length;
   const double row = a / static_cast<double>(reference_.n_along - 1);
   const int overhang =
@@ -126,10 +170,33 @@ bool SpanSimulation::fill()
   return !run_.interrupted();
 }
 
+const fem::BeltSpan& SpanSimulation::belt() const
+{
+  if (!belt_)
+    throw std::logic_error("SpanSimulation::belt: the FE belt is rank 0's");
+  return *belt_;
+}
+
 PeriodicBeltField SpanSimulation::solve(const fem::BeltLoads& loads)
 {
-  belt_->solve(loads);
-  return PeriodicBeltField::from_surfaces(belt_->surface(), reference_, s_.belt.trough.length);
+  const double a = s_.belt.trough.length;
+  PeriodicBeltField u(reference_.n_along - 1, reference_.n_across, a);
+  if (belt_) {
+    belt_->solve(loads);
+    u = PeriodicBeltField::from_surfaces(belt_->surface(), reference_, a);
+  }
+  if (dem_.distributed()) {
+    std::vector<double> values = u.flat();
+    share(values);
+    u.set_flat(values);
+  }
+  return u;
+}
+
+void SpanSimulation::share(std::vector<double>& values) const
+{
+  if (dem_.distributed())
+    dem_.decomposition()->broadcast(values, 0);
 }
 
 bool SpanSimulation::run_window(Window& w)
@@ -169,6 +236,8 @@ bool SpanSimulation::run_window(Window& w)
   }
   w.whole = sampler_->window();
   w.second_half = remainder(w.whole, w.first_half);
+  stress_first_->sum_over_ranks(dem_);
+  stress_second_->sum_over_ranks(dem_);
   stress_->reset();
   stress_->merge(*stress_first_);
   stress_->merge(*stress_second_);
@@ -294,7 +363,7 @@ void SpanSimulation::measure(const Window& w)
   double mass = 0.0;
   for (std::size_t i = 0; i < particles.n_owned(); ++i)
     mass += particles.mass[i];
-  results_.material_weight = mass * -dem_.settings().gravity.z();
+  results_.material_weight = dem_.sum_over_ranks(mass) * -dem_.settings().gravity.z();
 }
 
 bool SpanSimulation::iterate(const Window& w)
@@ -351,6 +420,16 @@ bool SpanSimulation::iterate(const Window& w)
       rec.relaxation = aitken_->factor();
     }
   }
+  if (dem_.distributed()) {
+    // Every rank acts on rank 0's verdict and shape: the loads it judged are sums over the
+    // ranks, which MPI does not promise to round alike on every rank.
+    std::vector<double> verdict = current_.flat();
+    verdict.push_back(converged ? 1.0 : 0.0);
+    share(verdict);
+    converged = verdict.back() > 0.5;
+    verdict.pop_back();
+    current_.set_flat(verdict);
+  }
   results_.history.push_back(rec);
   char line[256];
   std::snprintf(line, sizeof line,
@@ -358,7 +437,8 @@ bool SpanSimulation::iterate(const Window& w)
                 "relaxation %.3f, mid-span sag %.3f mm, DEM %.1f s, FE %.2f s\n",
                 k, rec.displacement_change, rec.displacement_noise, rec.load_change, rec.load_noise,
                 rec.relaxation, rec.midspan_sag * 1e3, rec.dem_seconds, rec.fe_seconds);
-  std::fputs(line, stderr);
+  if (progress_)
+    *progress_ << line << std::flush;
   return converged;
 }
 
@@ -369,7 +449,7 @@ bool SpanSimulation::run()
   if (!iterating_) {
     if (!fill())
       return false;
-    removed_after_fill_ = dem_.removed_particles();
+    removed_after_fill_ = dem_.totals_over_ranks().removed;
     // Ramp the belt up to speed, then let the flow over the idlers settle for half a transit.
     const double ramp = s_.speed_ramp_time + 0.5 * transit_time();
     run_.set_stage("speed ramp", std::lround(ramp / dem_.settings().time_step));
@@ -407,17 +487,20 @@ bool SpanSimulation::run()
       results_.dem_seconds += seconds_since(t_blend);
     }
   }
-  if (c.mode != CouplingMode::rigid)
-    results_.roll_forces = belt_->roll_forces();
-  const fem::BeltProfiles fe = belt_->profiles(4 * static_cast<unsigned int>(s_.bins.along) + 1);
-  results_.profiles.belt_x = fe.x;
-  results_.profiles.centre_sag = fe.centre_sag;
-  results_.profiles.wing_rotation = fe.wing_rotation;
-  if (c.mode == CouplingMode::rigid) { // the belt kept its idler shape
-    std::fill(results_.profiles.centre_sag.begin(), results_.profiles.centre_sag.end(), 0.0);
-    std::fill(results_.profiles.wing_rotation.begin(), results_.profiles.wing_rotation.end(), 0.0);
+  if (belt_) { // the FE's own results: for the outputs, which rank 0 writes
+    if (c.mode != CouplingMode::rigid)
+      results_.roll_forces = belt_->roll_forces();
+    const fem::BeltProfiles fe = belt_->profiles(4 * static_cast<unsigned int>(s_.bins.along) + 1);
+    results_.profiles.belt_x = fe.x;
+    results_.profiles.centre_sag = fe.centre_sag;
+    results_.profiles.wing_rotation = fe.wing_rotation;
+    if (c.mode == CouplingMode::rigid) { // the belt kept its idler shape
+      std::fill(results_.profiles.centre_sag.begin(), results_.profiles.centre_sag.end(), 0.0);
+      std::fill(results_.profiles.wing_rotation.begin(), results_.profiles.wing_rotation.end(),
+                0.0);
+    }
   }
-  results_.particles_lost = dem_.removed_particles() - removed_after_fill_;
+  results_.particles_lost = dem_.totals_over_ranks().removed - removed_after_fill_;
   for (const IterationRecord& r : results_.history)
     results_.dem_seconds += r.dem_seconds;
   results_.coupling_seconds += seconds_since(t_start);
@@ -432,6 +515,8 @@ constexpr const char* restart_magic = "beltsim span restart 2";
 
 void SpanSimulation::write_restart(std::ostream& stream)
 {
+  if (dem_.distributed())
+    throw std::logic_error("span restart files are written on one MPI rank only");
   dem::OutputArchive out(stream);
   out.put_tag(restart_magic);
   out.put<std::uint8_t>(iterating_ ? 1 : 0);
@@ -462,8 +547,8 @@ void SpanSimulation::read_restart(std::istream& stream)
   } catch (const std::runtime_error&) {
     throw std::runtime_error("not a beltsim span restart file (or one of an older version)");
   }
-  if (iterating_ || dem_.particles().n_owned() > 0)
-    throw std::logic_error("span restart: read into a fresh span only");
+  if (iterating_ || dem_.particles().n_owned() > 0 || dem_.distributed())
+    throw std::logic_error("span restart: read into a fresh serial span only");
   if (in.get<std::uint8_t>() == 0)
     throw std::runtime_error("span restart: the file was written before the coupling iterations "
                              "(fill or speed ramp), which cannot be continued; rerun the case");

@@ -3,6 +3,11 @@
 // and the DEM two-way coupled.  The scene: the FE belt's top face as the DEM's belt wall (a
 // BeltWaveMotion), the fill, the speed ramp and the sensors; the coupling loop alternates DEM
 // windows with FE solves until the belt shape and its load stop changing beyond their noise.
+//
+// On MPI ranks the DEM runs on slabs along x and the FE belt, serial, on rank 0 alone: every
+// rank runs the same coupling loop, the belt loads and the stresses are summed over the ranks,
+// rank 0 solves, and every rank takes its belt shapes and its verdict on convergence
+// (DomainDecomposition::broadcast), so that all ranks blend, stop and write alike.
 
 #include "coupling/aitken_relaxation.h"
 #include "coupling/belt_load_sampler.h"
@@ -115,9 +120,10 @@ struct SpanResults
 class SpanSimulation
 {
 public:
+  // `ranks`: the DEM's decomposition over MPI ranks (app/world_decomposition.h); empty: serial.
   SpanSimulation(const SpanSettings& s, const dem::DemSettings& dem,
                  const dem::MaterialTable& materials, const dem::SizeDistribution& sizes,
-                 std::ostream* progress);
+                 std::ostream* progress, const dem::MakeDecomposition& ranks = {});
 
   // Fill, speed ramp and coupling iterations; false if Ctrl-C stopped it (the results then
   // describe the last complete window).
@@ -126,7 +132,7 @@ public:
   // the relaxation's memory, the history so far) followed by the DEM state with its belt motion
   // and sensors (dem::write_restart).  Written during the iterations; read_restart() then takes
   // the place of the fill and the speed ramp, and run() goes on with the next window (a window
-  // that Ctrl-C cut short is run again whole).
+  // that Ctrl-C cut short is run again whole).  Serial runs only.
   void write_restart(std::ostream& out);
   void read_restart(std::istream& in);
   // Calls `write` after every completed iteration.
@@ -137,7 +143,8 @@ public:
 
   dem::DemSystem& dem() { return dem_; }
   const dem::DemSystem& dem() const { return dem_; }
-  const fem::BeltSpan& belt() const { return *belt_; }
+  // The FE belt: on rank 0 only, which solves it for all.
+  const fem::BeltSpan& belt() const;
   const BeltWaveMotion& motion() const { return *motion_; }
   const SpanSettings& settings() const { return s_; }
   // The trough on the belt's top face in DEM coordinates: the fill's and the bins' datum.
@@ -156,14 +163,17 @@ private:
   // One coupling iteration after its window; returns whether it converged.
   bool iterate(const Window& w);
   bool run_window(Window& w);
-  // FE solve under the self-weight and the loads; returns the lab-frame shape.
+  // FE solve under the self-weight and the loads; returns the lab-frame shape (on ranks
+  // collective: rank 0 solves, every rank gets the shape).
   PeriodicBeltField solve(const fem::BeltLoads& loads);
+  // Rank 0's values on every rank, in place (nothing when serial; collective).
+  void share(std::vector<double>& values) const;
   void measure(const Window& w);
 
   SpanSettings s_;
   dem::DemSystem dem_;
   const dem::SizeDistribution& sizes_;
-  std::unique_ptr<fem::BeltSpan> belt_;
+  std::unique_ptr<fem::BeltSpan> belt_; // null on the ranks other than 0
   fem::BeltSurface reference_;
   trough::TroughSection top_;
   std::unique_ptr<BeltWall> wall_;
@@ -173,6 +183,7 @@ private:
   std::unique_ptr<CoarseGrainedStress> stress_first_, stress_second_, stress_;
   int belt_wall_ = -1;
   dem::RunControl run_;
+  std::ostream* progress_;
   SpanResults results_;
   std::array<double, 2> rigid_k_{};
   // The iteration state, kept between windows (and in restart files).

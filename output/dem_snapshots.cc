@@ -85,6 +85,24 @@ DemSnapshots::DemSnapshots(std::filesystem::path folder, double interval)
   std::filesystem::create_directories(folder_ / "snapshots");
 }
 
+std::string write_particle_pieces(const std::filesystem::path& folder, const std::string& stem,
+                                  const VtuGrid& grid, const dem::DomainDecomposition* ranks)
+{
+  if (!ranks) {
+    write_vtu(folder / (stem + ".vtu"), grid);
+    return stem + ".vtu";
+  }
+  // Rank 0 knows the pieces' names without asking.
+  const auto piece = [&](int r) { return stem + "_" + std::to_string(r) + ".vtu"; };
+  write_vtu(folder / piece(ranks->rank()), grid);
+  std::vector<std::string> pieces;
+  for (int r = 0; r < ranks->ranks(); ++r)
+    pieces.push_back(piece(r));
+  if (ranks->rank() == 0)
+    write_pvtu(folder / (stem + ".pvtu"), grid, pieces);
+  return stem + ".pvtu";
+}
+
 void DemSnapshots::record(const dem::SensorContext& c)
 {
   if (c.time < next_ - 0.5 * c.dt)
@@ -102,23 +120,9 @@ void DemSnapshots::write(const dem::SensorContext& c)
                     walls = std::string("snapshots/walls_") + index + ".vtu";
   const VtuGrid wall_loads = wall_grid(c); // collective on ranks
   const VtuGrid spheres = particle_grid(c.particles);
-  const int rank = c.decomposition ? c.decomposition->rank() : 0;
-  std::string listed = "snapshots/" + particles + ".vtu";
-  if (c.decomposition) {
-    // One piece per rank, each written by its rank; rank 0 indexes them (their names are known
-    // without asking) in a .pvtu, which the collection lists.
-    const auto piece = [&](int r) { return particles + "_" + std::to_string(r) + ".vtu"; };
-    write_vtu(folder_ / "snapshots" / piece(rank), spheres);
-    listed = "snapshots/" + particles + ".pvtu";
-    std::vector<std::string> pieces;
-    for (int r = 0; r < c.decomposition->ranks(); ++r)
-      pieces.push_back(piece(r));
-    if (rank == 0)
-      write_pvtu(folder_ / listed, spheres, pieces);
-  } else {
-    write_vtu(folder_ / listed, spheres);
-  }
-  if (rank != 0)
+  const std::string listed = "snapshots/" + write_particle_pieces(folder_ / "snapshots", particles,
+                                                                  spheres, c.decomposition);
+  if (c.decomposition && c.decomposition->rank() != 0)
     return;
   write_vtu(folder_ / walls, wall_loads);
   particles_.add(c.time, listed);

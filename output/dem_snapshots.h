@@ -20,6 +20,11 @@ namespace beltsim::output {
 VtuGrid particle_grid(const dem::ParticleStore& p);
 // All mesh walls in one grid, with this step's contact loads per triangle.
 VtuGrid wall_grid(const dem::SensorContext& c);
+// A grid of this rank's particles as <folder>/<stem>.vtu; on MPI ranks (`ranks` not null) as
+// one piece per rank, <stem>_<rank>.vtu, each written by its rank, and rank 0's <stem>.pvtu
+// indexing them.  Returns the file to open or list, relative to `folder`.
+std::string write_particle_pieces(const std::filesystem::path& folder, const std::string& stem,
+                                  const VtuGrid& grid, const dem::DomainDecomposition* ranks);
 
 class DemSnapshots final : public dem::Sensor
 {

@@ -53,4 +53,11 @@ void NeighbourExchange::allreduce(double* values, int n, MPI_Op op)
   seconds_ += MPI_Wtime() - start;
 }
 
+void NeighbourExchange::broadcast(double* values, int n, int root)
+{
+  const double start = MPI_Wtime();
+  MPI_Bcast(values, n, MPI_DOUBLE, root, comm_);
+  seconds_ += MPI_Wtime() - start;
+}
+
 } // namespace beltsim::dem::mpi

@@ -29,6 +29,8 @@ public:
   void exchange(const SideBuffers& send, SideBuffers& recv, bool sizes_known = false);
   // Element-wise reductions over all ranks, booked like the exchanges.
   void allreduce(double* values, int n, MPI_Op op);
+  // Rank `root`'s values to all ranks, booked likewise.
+  void broadcast(double* values, int n, int root);
 
   MPI_Comm comm() const { return comm_; }
   int neighbour(Side s) const { return neighbour_[s]; }

@@ -80,6 +80,11 @@ void SlabDecomposition::sum(std::span<double> values) const
   exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_SUM);
 }
 
+void SlabDecomposition::broadcast(std::span<double> values, int root) const
+{
+  exchange_.broadcast(values.data(), static_cast<int>(values.size()), root);
+}
+
 void SlabDecomposition::balance(const ParticleStore& p)
 {
   // 64 bins per slab resolve a slab's count to a few per cent of it for any packing that is

@@ -28,6 +28,7 @@ public:
   bool owns(const Vec3& x) const override { return owner(x.x()) == rank_; }
   void max(std::span<double> values) const override;
   void sum(std::span<double> values) const override;
+  void broadcast(std::span<double> values, int root) const override;
   void migrate(ParticleStore& p, std::vector<VerletList::Entry>& pair_history) override;
   void build_halo(ParticleStore& p, double halo) override;
   void update_halo(ParticleStore& p) override;

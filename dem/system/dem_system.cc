@@ -289,17 +289,22 @@ void DemSystem::record_sensors()
 {
   if (sensors_.empty())
     return;
-  const SensorContext c{time_,
-                        s_.time_step,
-                        p_,
-                        walls_,
-                        wall_contacts_,
-                        pair_contacts_,
-                        wall_contact_count_,
-                        contact_power_,
-                        distributed() ? domain_.get() : nullptr};
+  const SensorContext c = sensor_context();
   for (auto& s : sensors_)
     s->record(c);
+}
+
+SensorContext DemSystem::sensor_context() const
+{
+  return {time_,
+          s_.time_step,
+          p_,
+          walls_,
+          wall_contacts_,
+          pair_contacts_,
+          wall_contact_count_,
+          contact_power_,
+          distributed() ? domain_.get() : nullptr};
 }
 
 double DemSystem::kinetic_energy() const
@@ -322,9 +327,14 @@ double DemSystem::elastic_energy() const
 
 double DemSystem::sum_over_ranks(double local) const
 {
-  if (distributed())
-    domain_->sum({&local, 1});
+  sum_over_ranks({&local, 1});
   return local;
+}
+
+void DemSystem::sum_over_ranks(std::span<double> values) const
+{
+  if (distributed())
+    domain_->sum(values);
 }
 
 DemSystem::Totals DemSystem::totals_over_ranks() const

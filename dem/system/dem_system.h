@@ -15,6 +15,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace beltsim::dem {
@@ -98,6 +99,11 @@ public:
   Totals totals_over_ranks() const;
   // The sum over the ranks of a rank's value (the value itself when serial; collective).
   double sum_over_ranks(double local) const;
+  // The same element-wise, in place.
+  void sum_over_ranks(std::span<double> values) const;
+  // What the sensors see at the end of the step just taken; also for a measurement a scene
+  // takes outside the sensors (a last snapshot).
+  SensorContext sensor_context() const;
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
 
   // Restart support (see restart.h): a full rebuild before the next step, and the pieces of

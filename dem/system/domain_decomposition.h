@@ -32,6 +32,9 @@ public:
   // Element-wise maximum and sum over the ranks, in place.
   virtual void max(std::span<double> values) const = 0;
   virtual void sum(std::span<double> values) const = 0;
+  // Rank `root`'s values on every rank, in place: a result computed on one rank only (the
+  // coupled span's serial FE belt) that all must act on alike.
+  virtual void broadcast(std::span<double> values, int root) const = 0;
 
   // At a neighbour rebuild, with the periodic wrap done and no ghosts: hands the owned particles
   // outside this rank's slab to their new owners, with their wall-contact history and the pair

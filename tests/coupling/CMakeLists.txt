@@ -24,3 +24,11 @@ add_test(NAME coupling_span_periodicity COMMAND span_test --gtest_filter=SpanPer
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(coupling_span coupling_span_tension coupling_span_periodicity PROPERTIES
                      TIMEOUT 1800 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The span's measurements on MPI ranks against one process's (tests/CMakeLists.txt).
+beltsim_mpi_test(coupling_ranks_test SOURCES coupling_ranks_test.cc
+  LIBS beltsim_coupling beltsim_dem_mpi)
+
+# The span on MPI ranks: serial, 1, 2 and 3 ranks of the shortened CI case in one suite, so that
+# the serial reference runs once, as rig_ranks does.
+beltsim_ranks_test(span_ranks_test SOURCE span_ranks_test.cc TEST coupling_span_ranks)

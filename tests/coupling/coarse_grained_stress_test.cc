@@ -1,5 +1,5 @@
 // The coarse-grained contact stress of a regular packing against the lattice's exact stress.
-#include "../dem/dem_test_scene.h"
+#include "compressed_lattice.h"
 #include "coupling/coarse_grained_stress.h"
 
 #include <gtest/gtest.h>
@@ -12,18 +12,11 @@ namespace beltsim::coupling {
 // edges.  The kernel then has to integrate to one over the cross-section and the bin.
 TEST(CoarseGrainedStress, EqualsTheStressOfAUniformlyCompressedLattice)
 {
-  const double r = 0.005, dx = 2 * r - 1e-5, dy = 2 * r - 4e-5, dz = 2 * r - 1e-4;
-  const int nx = 40, ny = 15, nz = 15;
-  dem::DemSettings s = dem::test::quiet_settings(1e-7);
-  s.periodic_x = true;
-  s.domain_lower = dem::Vec3(0, -1, -1);
-  s.domain_upper = dem::Vec3(nx * dx, 1, 1);
-  s.skin = 1e-4;
-  dem::DemSystem dem(s, dem::test::single_material(dem::test::pair_properties(0.5, 0.5)));
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k)
-        dem.add_particle(dem::Vec3((i + 0.5) * dx, (j - ny / 2) * dy, (k - nz / 2) * dz), r, 0);
+  using Lattice = test::CompressedLattice;
+  constexpr double dx = Lattice::dx, dy = Lattice::dy, dz = Lattice::dz;
+  constexpr int ny = Lattice::ny;
+  dem::DemSystem dem(Lattice::settings(), Lattice::materials());
+  Lattice::fill(dem);
   dem.keep_pair_forces(true);
   dem.step();
   // The DEM's own pair forces along y and z, on a particle in the middle.
@@ -39,18 +32,10 @@ TEST(CoarseGrainedStress, EqualsTheStressOfAUniformlyCompressedLattice)
   // A kernel narrower than the lattice spacing d would alias the lattice: its k = 2 pi / d
   // harmonic survives by exp(-2 pi^2 w^2 / d^2), 0.1 % at w = 0.6 d.  The box holds one span, or
   // two spans of half its length: each span, and their mean, must give the lattice's stress.
-  const double box = nx * dx, width = 0.006;
+  const double width = 0.006;
   for (int spans : {1, 2}) {
-    const double span = box / spans;
-    const BeltWall wall = [&] {
-      fem::BeltSurface surface;
-      surface.n_along = 6;
-      surface.n_across = 2;
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 2; ++j)
-          surface.positions.emplace_back(span * i / 5.0, j - 0.5, -1.0);
-      return BeltWall(surface, span, spans, 1, 0.0);
-    }();
+    const double span = Lattice::box / spans;
+    const BeltWall wall = Lattice::belt_wall(spans);
     const BeltWaveMotion motion(wall, Frame::lab, PeriodicBeltField(5, 2, span));
     CoarseGrainedStress stress({{0.0, 0.0}, {0.3 * ny * dy, 0.0}}, 4, span, spans, width);
     stress.sample(dem, motion);

@@ -32,19 +32,6 @@ foreach(t ${dem_tests})
   beltsim_test(${name} SOURCES ${t}_test.cc LIBS beltsim_dem)
 endforeach()
 
-# The DEM on MPI ranks (dem/mpi): one executable with a plain-MPI gtest main, run by ctest under
-# mpiexec on 1, 2 and 3 ranks.  Oversubscription lets 3 ranks run on a 2-core machine, where
-# ranks that spin while they wait would starve each other: they yield instead.  CI runs as root,
-# which OpenMPI refuses unless told.
-add_executable(dem_mpi_slab_decomposition_test
-  mpi/slab_decomposition_test.cc mpi/mpi_gtest_main.cc)
-target_link_libraries(dem_mpi_slab_decomposition_test PRIVATE beltsim_dem_mpi GTest::gtest)
-target_include_directories(dem_mpi_slab_decomposition_test PRIVATE ${PROJECT_SOURCE_DIR})
-foreach(np 1 2 3)
-  add_test(NAME dem_mpi_slab_decomposition_test_np${np}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}
-      $<TARGET_FILE:dem_mpi_slab_decomposition_test>)
-  set_tests_properties(dem_mpi_slab_decomposition_test_np${np} PROPERTIES
-    PROCESSORS ${np}
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-endforeach()
+# The DEM on MPI ranks (dem/mpi), under mpiexec on 1, 2 and 3 ranks (tests/CMakeLists.txt).
+beltsim_mpi_test(dem_mpi_slab_decomposition_test SOURCES mpi/slab_decomposition_test.cc
+  LIBS beltsim_dem_mpi)

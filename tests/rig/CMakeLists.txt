@@ -19,14 +19,6 @@ add_dependencies(rig_comparison_test beltsim)
 add_test(NAME rig_comparison COMMAND rig_comparison_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 set_tests_properties(rig_comparison PROPERTIES TIMEOUT 1800 ENVIRONMENT "OMP_NUM_THREADS=1")
 
-# The rig on MPI ranks: the executable starts mpiexec itself (serial, 1, 2 and 3 ranks of the
-# shortened sand case in one suite, so that the serial reference runs once).  Ranks yield while
-# they wait and may outnumber the cores (tests/dem/CMakeLists.txt); CI runs as root.
-add_executable(rig_ranks_test rig_ranks_test.cc)
-target_link_libraries(rig_ranks_test PRIVATE beltsim_run_process GTest::gtest_main)
-target_compile_definitions(rig_ranks_test PRIVATE BELTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BELTSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-add_dependencies(rig_ranks_test beltsim)
-add_test(NAME rig_ranks COMMAND rig_ranks_test WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-set_tests_properties(rig_ranks PROPERTIES TIMEOUT 900 PROCESSORS 2
-  ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The rig on MPI ranks: serial, 1, 2 and 3 ranks of the shortened sand case in one suite, so that
+# the serial reference runs once (tests/CMakeLists.txt, beltsim_ranks_test).
+beltsim_ranks_test(rig_ranks_test SOURCE rig_ranks_test.cc TEST rig_ranks)

@@ -3,19 +3,14 @@
 // same seed, and the run's behaviour on ranks at bad input and Ctrl-C.
 //
 // One rank runs the serial code, so its summary must equal the serial run's to the last digit.
-// Other rank counts sum contact forces in another order, and the granular flow turns that
-// round-off into another packing: their means differ from the serial run's as two seeds' do.
-// The tolerance of each mean is k sqrt(2) sigma, sigma the standard deviation of that mean over
-// the seeds 1-6 of the shortened case run serially (docs/dem.md, "MPI domain decomposition");
-// sqrt(2) makes it the spread of a difference of two packings, k = 4 leaves room for sigma's
-// uncertainty from six seeds (t(5, 0.995) = 4.03).
-#include "tests/app/run_beltsim.h"
+// Other rank counts agree with it within the seed spread (tests/app/runs_on_ranks.h), sigma over
+// the seeds 1-6 of the shortened case run serially (docs/dem.md, "MPI domain decomposition").
+#include "tests/app/runs_on_ranks.h"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
-#include <map>
 #include <string>
 
 namespace beltsim::test {
@@ -27,15 +22,8 @@ const std::string rig_case = "rig " BELTSIM_SOURCE_DIR "/cases/rig_river_sand.pr
 const std::string reduced = "--set threads=1 --set \"fill/settle time=0.4\" "
                             "--set \"fill/resettle time=0.15\" --set \"measurement/cycles=3\" ";
 
-struct Compared
-{
-  const char* pointer;
-  double sigma; // seed-to-seed standard deviation of the shortened case [Pa or 1]
-};
-
-const double k = 4.0;
 // Seeds 1-6 (means in brackets): the pads' means are those of two cycles, hence the spread.
-const std::vector<Compared> compared = {
+const std::vector<SeedSpread> compared = {
     {"/pads/bottom/open_mean_Pa", 69.4},    // (734 Pa)
     {"/pads/bottom/closed_mean_Pa", 336.7}, // (2169 Pa)
     {"/pads/top/open_mean_Pa", 21.4},       // (376 Pa)
@@ -45,47 +33,20 @@ const std::vector<Compared> compared = {
     {"/particles", 11.4},                   // (2320)
 };
 
-double at(const nlohmann::json& j, const char* pointer)
+// The serial run and the runs on 1, 2 and 3 ranks (each alone, so that each stays well within a
+// minute on two cores).
+const RunsOnRanks& runs()
 {
-  return j.at(nlohmann::json::json_pointer(pointer)).get<double>();
+  static const RunsOnRanks r(BELTSIM_MPIEXEC, rig_case + reduced, "rig_ranks");
+  return r;
 }
 
-class RigOnRanks : public ::testing::Test
+const nlohmann::json& summary(int np)
 {
-protected:
-  // The serial run and the runs on 1, 2 and 3 ranks, one after the other (each alone, so that
-  // each stays well within a minute on two cores).
-  static void SetUpTestSuite()
-  {
-    for (int np = 0; np <= 3; ++np) {
-      const std::string dir = fresh_directory("rig_ranks_np" + std::to_string(np));
-      const ProcessResult r = run_beltsim(rig_case + reduced + "--json --output " + dir,
-                                          np == 0 ? "" : mpiexec + std::to_string(np));
-      if (r.exit_code != 0) {
-        std::cerr << "np " << np << ": " << r.err;
-        continue;
-      }
-      summaries()[np] = r.summary();
-      std::cout << "np " << np << ":\n" << r.out << std::endl; // the numbers, for the test log
-    }
-  }
+  return runs().summary(np);
+}
 
-  static std::map<int, nlohmann::json>& summaries()
-  {
-    static std::map<int, nlohmann::json> s;
-    return s;
-  }
-
-  static const nlohmann::json& summary(int np)
-  {
-    const auto it = summaries().find(np);
-    if (it == summaries().end())
-      throw std::runtime_error("the rig on " + std::to_string(np) + " ranks failed to run");
-    return it->second;
-  }
-};
-
-TEST_F(RigOnRanks, OneRankIsTheSerialRunToTheLastDigit)
+TEST(RigOnRanks, OneRankIsTheSerialRunToTheLastDigit)
 {
   for (const char* p :
        {"/particles", "/fill_kinetic_energy_J", "/open_profile_Pa", "/closed_profile_Pa", "/pads"})
@@ -95,25 +56,20 @@ TEST_F(RigOnRanks, OneRankIsTheSerialRunToTheLastDigit)
   EXPECT_EQ(summary(1)["ranks"], 1);
 }
 
-TEST_F(RigOnRanks, MeansAgreeWithTheSerialRunWithinTheSeedSpread)
+TEST(RigOnRanks, MeansAgreeWithTheSerialRunWithinTheSeedSpread)
 {
   for (int np : {2, 3}) {
     EXPECT_EQ(summary(np)["ranks"], np);
     // Every particle is on some rank: the sums over the ranks count each once.
     EXPECT_EQ(summary(np)["particles_generated"], summary(0)["particles_generated"]) << np;
     EXPECT_EQ(summary(np)["particles_at_end"], summary(np)["particles"]) << np;
-    for (const Compared& c : compared) {
-      const double serial = at(summary(0), c.pointer), distributed = at(summary(np), c.pointer);
-      std::cout << "np " << np << " " << c.pointer << ": " << distributed << " against serial "
-                << serial << ", difference " << distributed - serial << ", tolerance "
-                << k * std::sqrt(2.0) * c.sigma << std::endl;
-      EXPECT_NEAR(distributed, serial, k * std::sqrt(2.0) * c.sigma) << np << " " << c.pointer;
-    }
+    expect_within_seed_spread(runs(), np, compared);
   }
 }
 
-TEST_F(RigOnRanks, OnlyRankZeroWritesAndSnapshotsArePiecesPerRank)
+TEST(RigOnRanks, OnlyRankZeroWritesAndSnapshotsArePiecesPerRank)
 {
+  summary(2); // the runs, if no test before made them
   const std::string dir = "test-output/rig_ranks_np2/";
   for (const char* f : {"summary.json", "rig.h5", "pads.csv", "parameters.prm"})
     EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;

@@ -1,0 +1,130 @@
+// `beltsim span` on MPI ranks (mpiexec -np N, oversubscribed on a 2-core machine): the CI case
+// (cases/span_river_sand_ci.prm), shortened (below), serially and on 1, 2 and 3 ranks, and the
+// span's behaviour on ranks at bad input and Ctrl-C.  The DEM runs on slabs, the FE on rank 0.
+//
+// One rank runs the serial code, so its summary must equal the serial run's to the last digit.
+// Other rank counts agree with it within the seed spread (tests/app/runs_on_ranks.h), sigma over
+// the seeds 1-6 of the shortened case run serially (docs/coupling.md, "On MPI ranks").
+#include "tests/app/runs_on_ranks.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace beltsim::test {
+namespace {
+
+const std::string mpiexec = BELTSIM_MPIEXEC " -np ";
+const std::string span_case = "span " BELTSIM_SOURCE_DIR "/cases/span_river_sand_ci.prm ";
+// A 0.3 + 0.1 s fill (the pour lands within 0.25 s), a 0.1 s speed ramp and two iterations: the
+// second window runs on the relaxed FE shape that rank 0 solved and every rank took.
+const std::string shortened = "--set threads=1 --set \"fill/settle time=0.3\" "
+                              "--set \"fill/resettle time=0.1\" "
+                              "--set \"coupling/speed ramp time=0.1\" "
+                              "--set \"coupling/max iterations=2\" ";
+
+// Seeds 1-6 (means in brackets).  The sag is the FE's under the second window's loads; K of the
+// first window (the idler shape) bins the coarse-grained stress along the whole box.
+const std::vector<SeedSpread> compared = {
+    {"/midspan_sag_m", 4.52e-5},       // (3.867 mm)
+    {"/mean_wing_pressure_Pa", 15.1},  // (760 Pa)
+    {"/rigid_lateral_ratio", 0.0510},  // (0.935)
+    {"/belt_vertical_load_N", 1.08},   // (294.0 N)
+    {"/flexure_resistance_N", 0.0083}, // (0.232 N)
+    {"/particles", 10.0},              // (2760)
+};
+
+// The serial run and the runs on 1, 2 and 3 ranks; exit 1: not converged within the two
+// iterations, which the comparison does not need.
+const RunsOnRanks& runs()
+{
+  static const RunsOnRanks r(BELTSIM_MPIEXEC, span_case + shortened, "span_ranks", {0, 1});
+  return r;
+}
+
+const nlohmann::json& summary(int np)
+{
+  return runs().summary(np);
+}
+
+// The summary without what depends on the machine rather than on the physics.
+nlohmann::json physics(nlohmann::json s)
+{
+  for (const char* key : {"dem_s", "fe_s", "coupling_s", "output_dir"})
+    s.erase(key);
+  for (nlohmann::json& h : s.at("history"))
+    for (const char* key : {"dem_s", "fe_s"})
+      h.erase(key);
+  return s;
+}
+
+TEST(SpanOnRanks, OneRankIsTheSerialRunToTheLastDigit)
+{
+  EXPECT_EQ(physics(summary(1)), physics(summary(0)));
+  EXPECT_EQ(summary(1)["ranks"], 1);
+}
+
+TEST(SpanOnRanks, ResultsAgreeWithTheSerialRunWithinTheSeedSpread)
+{
+  for (int np : {2, 3}) {
+    const nlohmann::json& s = summary(np);
+    EXPECT_EQ(s["ranks"], np);
+    EXPECT_EQ(s["iterations"], summary(0)["iterations"]) << np;
+    EXPECT_EQ(s["particles_lost"], 0) << np;
+    EXPECT_EQ(s["wall_contacts_dropped"], 0) << np;
+    // The belt carries the material, summed over the ranks on both sides (span_test.cc, 4.).
+    EXPECT_NEAR(at(s, "/belt_vertical_load_N"), at(s, "/material_weight_N"),
+                0.01 * at(s, "/material_weight_N"))
+        << np;
+    expect_within_seed_spread(runs(), np, compared);
+  }
+}
+
+TEST(SpanOnRanks, OnlyRankZeroWritesAndParticlesArePiecesPerRank)
+{
+  summary(2); // the runs, if no test before made them
+  const std::filesystem::path serial = "test-output/span_ranks_np0",
+                              two = "test-output/span_ranks_np2";
+  for (const char* f :
+       {"summary.json", "span.h5", "belt.pvd", "particles.pvd", "walls.pvd", "span_states.png",
+        "parameters.prm", "span_particles.pvtu", "span_particles_0.vtu", "span_particles_1.vtu",
+        "snapshots/particles_000000.pvtu", "snapshots/particles_000000_1.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(two / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(two / "span_particles.vtu"));
+  EXPECT_FALSE(std::filesystem::exists(two / "restart.bin")); // restart files are serial
+  EXPECT_TRUE(std::filesystem::exists(serial / "span_particles.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(serial / "restart.bin"));
+}
+
+TEST(SpanOnRanksInput, RestartFilesAreRefusedOnRanks)
+{
+  const std::string dir = fresh_directory("span_ranks_restart");
+  const ProcessResult r = run_beltsim(
+      span_case + "--set \"restart/file=" + dir + "/restart.bin\" --output " + dir, mpiexec + "2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("restart/file"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/parameters.prm"));
+}
+
+TEST(SpanOnRanksInput, CtrlCOnOneRankStopsAllAfterTheSameStepAndWrites)
+{
+  // Ctrl-C reaches rank 1 alone two seconds after rank 0 wrote parameters.prm, in the fill.
+  // Without the agreed stop rank 1 leaves and the others wait for it in the next reduction
+  // until ctest's timeout.
+  const std::string dir = fresh_directory("span_ranks_interrupt");
+  const ProcessResult r =
+      run_beltsim(span_case + "--set threads=1 --json --output " + dir,
+                  "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir +
+                      "/parameters.prm 2 " + mpiexec + "2");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/summary.json")) << r.err;
+  nlohmann::json summary;
+  std::ifstream(dir + "/summary.json") >> summary;
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_EQ(summary["ranks"], 2);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/span_particles_1.vtu"));
+}
+
+} // namespace
+} // namespace beltsim::test
