@@ -82,6 +82,11 @@ void SlabDecomposition::sum(std::span<double> values) const
   exchange_.allreduce(values.data(), static_cast<int>(values.size()), MPI_SUM);
 }
 
+void SlabDecomposition::broadcast(std::span<double> values, int root) const
+{
+  exchange_.broadcast(values.data(), static_cast<int>(values.size()), root);
+}
+
 std::vector<double> SlabDecomposition::bin_counts(std::span<const double> x) const
 {
   // 64 bins per slab resolve a slab's count to a few per cent of it for any packing that is
