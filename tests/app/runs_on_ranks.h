@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <initializer_list>
 #include <iostream>
@@ -56,6 +57,28 @@ public:
 private:
   std::map<int, nlohmann::json> summaries_;
 };
+
+// `arguments` --json --output `dir` on 2 ranks, with Ctrl-C to rank 1 alone `seconds` after
+// `dir`/`signal_after` appears (tests/rig/interrupt_one_rank.sh): the run must exit 130 on every
+// rank with the summary written.  Returns the summary (empty if the run did not write it).
+inline nlohmann::json interrupted_on_one_of_two_ranks(const std::string& mpiexec,
+                                                      const std::string& arguments,
+                                                      const std::string& dir,
+                                                      const std::string& signal_after, int seconds)
+{
+  const ProcessResult r =
+      run_beltsim(arguments + " --json --output " + dir,
+                  "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir + "/" +
+                      signal_after + " " + std::to_string(seconds) + " " + mpiexec + " -np 2");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  nlohmann::json summary;
+  if (std::ifstream in(dir + "/summary.json"); in)
+    in >> summary;
+  EXPECT_FALSE(summary.is_null()) << r.err;
+  if (!summary.is_null())
+    EXPECT_TRUE(summary["interrupted"].get<bool>());
+  return summary;
+}
 
 // A result of the summary and its seed-to-seed standard deviation in the shortened case.
 struct SeedSpread

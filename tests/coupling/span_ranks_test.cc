@@ -113,15 +113,9 @@ TEST(SpanOnRanksInput, CtrlCOnOneRankStopsAllAfterTheSameStepAndWrites)
   // Without the agreed stop rank 1 leaves and the others wait for it in the next reduction
   // until ctest's timeout.
   const std::string dir = fresh_directory("span_ranks_interrupt");
-  const ProcessResult r =
-      run_beltsim(span_case + "--set threads=1 --json --output " + dir,
-                  "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir +
-                      "/parameters.prm 2 " + mpiexec + "2");
-  EXPECT_EQ(r.exit_code, 130) << r.err;
-  ASSERT_TRUE(std::filesystem::exists(dir + "/summary.json")) << r.err;
-  nlohmann::json summary;
-  std::ifstream(dir + "/summary.json") >> summary;
-  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  const nlohmann::json summary = interrupted_on_one_of_two_ranks(
+      BELTSIM_MPIEXEC, span_case + "--set threads=1", dir, "parameters.prm", 2);
+  ASSERT_FALSE(summary.is_null());
   EXPECT_EQ(summary["ranks"], 2);
   EXPECT_TRUE(std::filesystem::exists(dir + "/span_particles_1.vtu"));
 }

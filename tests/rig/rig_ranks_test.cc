@@ -114,18 +114,11 @@ TEST(RigOnRanksInput, CtrlCOnOneRankStopsAllAfterTheSameStepAndWrites)
   // reaches rank 1 alone, one second into the 40 cycles.  Without the agreed stop rank 1 leaves
   // and the others wait for it in the next reduction until ctest's timeout.
   const std::string dir = fresh_directory("rig_ranks_interrupt");
-  const ProcessResult r = run_beltsim(
-      rig_case + tiny +
-          "--set \"measurement/cycles=40\" --set \"output/snapshot interval=0.02\" --json "
-          "--output " +
-          dir,
-      "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir +
-          "/snapshots/walls_000001.vtu 1 " + mpiexec + "2");
-  EXPECT_EQ(r.exit_code, 130) << r.err;
-  ASSERT_TRUE(std::filesystem::exists(dir + "/summary.json")) << r.err;
-  nlohmann::json summary;
-  std::ifstream(dir + "/summary.json") >> summary;
-  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  const nlohmann::json summary = interrupted_on_one_of_two_ranks(
+      BELTSIM_MPIEXEC,
+      rig_case + tiny + "--set \"measurement/cycles=40\" --set \"output/snapshot interval=0.02\"",
+      dir, "snapshots/walls_000001.vtu", 1);
+  ASSERT_FALSE(summary.is_null());
   EXPECT_GT(summary["cycles_run"].get<double>(), 0.0);
   EXPECT_LT(summary["cycles_run"].get<double>(), 40.0);
   // The snapshots: one piece per rank, indexed by a .pvtu that the collection lists.
