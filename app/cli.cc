@@ -205,7 +205,6 @@ int run(const std::vector<std::string>& argv)
     throw InputError("beltsim " + command->name() + " runs on one MPI rank, not " +
                      std::to_string(ranks) +
                      " (on ranks: beltsim bench, beltsim rig, beltsim span)");
-  command->check_ranks(ranks);
 
   // Only now, with the input known good, is anything written, by rank 0 alone.
   const RunContext context{shared_output_dir(args, rank), rank, ranks};

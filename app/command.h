@@ -40,9 +40,6 @@ public:
 
   /// Whether the command splits its work over MPI ranks; the others refuse more than one.
   virtual bool runs_on_ranks() const { return false; }
-  /// Throws InputError if the parsed case cannot run on `ranks` ranks; called before anything
-  /// is written.
-  virtual void check_ranks(int /*ranks*/) const {}
 };
 
 } // namespace beltsim::app

@@ -4,6 +4,7 @@
 #include "app/parameters/fill_parameters.h"
 #include "app/world_decomposition.h"
 #include "dem/system/interrupt.h"
+#include "dem/system/restart.h"
 #include "output/atomic_file.h"
 #include "output/dem_snapshots.h"
 #include "output/hdf5_file.h"
@@ -136,14 +137,6 @@ dem::MaterialTable SpanCommand::materials() const
                                   {{"belt", material_.belt_pair()}});
 }
 
-void SpanCommand::check_ranks(int ranks) const
-{
-  if (ranks > 1 && !coupling_.restart_file.empty())
-    throw InputError("restart/file: restart files are written and read on one MPI rank only, "
-                     "not " +
-                     std::to_string(ranks) + " (leave it empty on ranks)");
-}
-
 nlohmann::json SpanCommand::run(const RunContext& context)
 {
   dem::InterruptGuard interrupt;
@@ -151,7 +144,6 @@ nlohmann::json SpanCommand::run(const RunContext& context)
   std::ostream& log = context.rank == 0 ? std::cerr : quiet;
   threads_ = dem_.apply_threads();
   ranks_ = context.ranks;
-  const bool serial = context.ranks == 1;
   const auto sizes = dem::make_size_distribution(material_.size_distribution);
   coupling::SpanSettings s;
   s.belt = belt_.span;
@@ -171,24 +163,35 @@ nlohmann::json SpanCommand::run(const RunContext& context)
   log << "span: " << material_.name << ", a = " << s.belt.trough.length << " m x " << s.spans
       << ", v = " << s.belt.operation.speed << " m/s, T = " << s.belt.operation.tension << " N, "
       << context.ranks << " ranks x " << threads_ << " threads, window " << sim.window_steps()
-      << " steps" << (serial ? "" : "; no restart.bin on ranks") << "\n";
-  const auto write_restart = [&sim, dir = context.output_dir] {
-    std::ostringstream state(std::ios::binary);
-    sim.write_restart(state);
-    output::write_file_atomically(dir / "restart.bin", state.str());
+      << " steps\n";
+  // Every rank takes part (dem::write_restart gathers their particles); rank 0 writes the file.
+  // A failure on one rank stops all (dem::agree_on_errors).
+  const auto write_restart = [&sim, dir = context.output_dir, rank = context.rank] {
+    dem::agree_on_errors(sim.dem(), [&] {
+      std::ostringstream state(std::ios::binary);
+      sim.write_restart(state);
+      if (rank == 0)
+        output::write_file_atomically(dir / "restart.bin", state.str());
+    });
   };
   if (!coupling_.restart_file.empty()) {
-    std::ifstream in(coupling_.restart_file, std::ios::binary);
-    if (!in)
-      throw InputError("restart/file: cannot open '" + coupling_.restart_file + "'");
-    sim.read_restart(in);
+    // Every rank reads the file; one it does not fit is bad input on all of them alike.
+    try {
+      dem::agree_on_errors(sim.dem(), [&] {
+        std::ifstream in(coupling_.restart_file, std::ios::binary);
+        if (!in)
+          throw std::runtime_error("cannot open it");
+        sim.read_restart(in);
+      });
+    } catch (const std::exception& error) {
+      throw InputError("restart/file '" + coupling_.restart_file + "': " + error.what());
+    }
     log << "span: continuing from " << coupling_.restart_file << " at iteration "
         << sim.results().iterations + 1 << "\n";
   }
-  if (serial) // on ranks each holds only its slab's particles (check_ranks)
-    sim.set_checkpoint(write_restart);
+  sim.set_checkpoint(write_restart);
   const bool finished = sim.run();
-  if (sim.iterating() && serial)
+  if (sim.iterating())
     write_restart(); // to continue or extend the run (restart/file)
   else if (!finished && !sim.iterating())
     log << "span: interrupted before the coupling iterations; no restart file (a fill cannot be "

@@ -30,7 +30,6 @@ public:
   void parse_parameters(dealii::ParameterHandler& prm) override;
   nlohmann::json run(const RunContext& context) override;
   bool runs_on_ranks() const override { return true; }
-  void check_ranks(int ranks) const override;
 
 private:
   dem::MaterialTable materials() const;

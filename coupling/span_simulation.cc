@@ -462,20 +462,9 @@ bool SpanSimulation::run()
   }
   bool interrupted = false;
   while (next_iteration_ <= c.max_iterations) {
-    run_.set_stage("iteration " + std::to_string(next_iteration_), window_steps());
-    Window w;
-    if (!run_window(w)) {
-      interrupted = true;
-      break;
-    }
-    const bool converged = iterate(w);
-    if (checkpoint_)
-      checkpoint_();
-    if (converged) {
-      results_.converged = true;
-      break;
-    }
-    if (c.mode == CouplingMode::steady && next_iteration_ <= c.max_iterations) {
+    // The shape the last iteration solved blends in before the next window, also when that
+    // window is a continuation's first (the restart file says whether it is still to come).
+    if (shape_pending_) {
       run_.set_stage("blend " + std::to_string(next_iteration_ - 1),
                      std::lround(c.ramp_time / dem_.settings().time_step));
       motion_->blend_to(dem_.time(), c.ramp_time, current_);
@@ -485,6 +474,21 @@ bool SpanSimulation::run()
         break;
       }
       results_.dem_seconds += seconds_since(t_blend);
+      shape_pending_ = false;
+    }
+    run_.set_stage("iteration " + std::to_string(next_iteration_), window_steps());
+    Window w;
+    if (!run_window(w)) {
+      interrupted = true;
+      break;
+    }
+    const bool converged = iterate(w);
+    shape_pending_ = c.mode == CouplingMode::steady && !converged;
+    if (checkpoint_)
+      checkpoint_();
+    if (converged) {
+      results_.converged = true;
+      break;
     }
   }
   if (belt_) { // the FE's own results: for the outputs, which rank 0 writes
@@ -509,18 +513,20 @@ bool SpanSimulation::run()
 
 namespace {
 
-constexpr const char* restart_magic = "beltsim span restart 2";
+constexpr const char* restart_magic = "beltsim span restart 3";
 
 } // namespace
 
 void SpanSimulation::write_restart(std::ostream& stream)
 {
-  if (dem_.distributed())
-    throw std::logic_error("span restart files are written on one MPI rank only");
+  // A continued run starts its window afresh (run_window resets the sampler), so the file keeps
+  // the sampler empty: then it is the same on every rank, where a window's unsummed part is not.
+  sampler_->reset();
   dem::OutputArchive out(stream);
   out.put_tag(restart_magic);
   out.put<std::uint8_t>(iterating_ ? 1 : 0);
   out.put<std::int32_t>(next_iteration_);
+  out.put<std::uint8_t>(shape_pending_ ? 1 : 0);
   out.put<std::uint64_t>(removed_after_fill_);
   trough::write_fill_report(out, results_.fill);
   for (double v : {rigid_k_[0], rigid_k_[1], results_.fe_seconds, results_.coupling_seconds})
@@ -547,12 +553,13 @@ void SpanSimulation::read_restart(std::istream& stream)
   } catch (const std::runtime_error&) {
     throw std::runtime_error("not a beltsim span restart file (or one of an older version)");
   }
-  if (iterating_ || dem_.particles().n_owned() > 0 || dem_.distributed())
-    throw std::logic_error("span restart: read into a fresh serial span only");
+  if (iterating_ || dem_.particles().n_owned() > 0)
+    throw std::logic_error("span restart: read into a fresh span only");
   if (in.get<std::uint8_t>() == 0)
     throw std::runtime_error("span restart: the file was written before the coupling iterations "
                              "(fill or speed ramp), which cannot be continued; rerun the case");
   next_iteration_ = in.get<std::int32_t>();
+  shape_pending_ = in.get<std::uint8_t>() != 0;
   removed_after_fill_ = in.get<std::uint64_t>();
   results_.fill = trough::read_fill_report(in);
   for (double* v : {&rigid_k_[0], &rigid_k_[1], &results_.fe_seconds, &results_.coupling_seconds})

@@ -132,7 +132,9 @@ public:
   // the relaxation's memory, the history so far) followed by the DEM state with its belt motion
   // and sensors (dem::write_restart).  Written during the iterations; read_restart() then takes
   // the place of the fill and the speed ramp, and run() goes on with the next window (a window
-  // that Ctrl-C cut short is run again whole).  Serial runs only.
+  // that Ctrl-C cut short is run again whole).  On ranks as dem::write_restart / read_restart:
+  // writing is collective and rank 0's stream holds the file (its coupling state, which the
+  // ranks share: shapes and verdicts are rank 0's); every rank reads the whole file.
   void write_restart(std::ostream& out);
   void read_restart(std::istream& in);
   // Calls `write` after every completed iteration.
@@ -189,6 +191,7 @@ private:
   // The iteration state, kept between windows (and in restart files).
   bool iterating_ = false;
   int next_iteration_ = 1;
+  bool shape_pending_ = false; // steady: current_ is solved but not yet blended into the belt
   std::size_t removed_after_fill_ = 0;
   PeriodicBeltField current_;               // the shape the DEM runs on
   std::vector<Eigen::Vector3d> last_loads_; // binned loads of the last window

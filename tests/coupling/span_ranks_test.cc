@@ -92,19 +92,54 @@ TEST(SpanOnRanks, OnlyRankZeroWritesAndParticlesArePiecesPerRank)
         "snapshots/particles_000000.pvtu", "snapshots/particles_000000_1.vtu"})
     EXPECT_TRUE(std::filesystem::exists(two / f)) << f;
   EXPECT_FALSE(std::filesystem::exists(two / "span_particles.vtu"));
-  EXPECT_FALSE(std::filesystem::exists(two / "restart.bin")); // restart files are serial
+  EXPECT_TRUE(std::filesystem::exists(two / "restart.bin")); // all ranks' particles, by rank 0
   EXPECT_TRUE(std::filesystem::exists(serial / "span_particles.vtu"));
   EXPECT_TRUE(std::filesystem::exists(serial / "restart.bin"));
 }
 
-TEST(SpanOnRanksInput, RestartFilesAreRefusedOnRanks)
+// One iteration on 2 ranks, then its restart.bin continued to the second: on 2 ranks it is the
+// straight run on 2 ranks (which wrote a checkpoint after its first iteration too) in every
+// result; on 3 ranks and serially it is the same physics, within the seed spread.
+TEST(SpanOnRanks, ARestartContinuesOnTheSameRanksBitIdenticallyAndOnOthersWithinTheSeedSpread)
+{
+  const std::string first = fresh_directory("span_ranks_first");
+  const ProcessResult a = run_beltsim(
+      span_case + shortened + "--set \"coupling/max iterations=1\" --json --output " + first,
+      mpiexec + "2");
+  ASSERT_TRUE(a.exit_code == 0 || a.exit_code == 1) << a.err;
+  ASSERT_TRUE(std::filesystem::exists(first + "/restart.bin"));
+  const nlohmann::json& straight = summary(2);
+  for (int np : {2, 3, 1}) {
+    const std::string dir = fresh_directory("span_ranks_continued_np" + std::to_string(np));
+    const ProcessResult c = run_beltsim(span_case + shortened + "--set \"restart/file=" + first +
+                                            "/restart.bin\" --json --output " + dir,
+                                        np == 1 ? "" : mpiexec + std::to_string(np));
+    ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;
+    nlohmann::json s = c.summary();
+    EXPECT_EQ(s["iterations"], straight["iterations"]) << np;
+    if (np == 2) { // every result; the rebuild count is this process's own
+      nlohmann::json expected = physics(straight);
+      s.erase("neighbour_rebuilds");
+      expected.erase("neighbour_rebuilds");
+      EXPECT_EQ(physics(s), expected);
+      continue;
+    }
+    for (const SeedSpread& r : compared)
+      EXPECT_NEAR(at(s, r.pointer), at(straight, r.pointer), 4.0 * std::sqrt(2.0) * r.sigma)
+          << r.pointer << " continued on " << np << " ranks";
+  }
+}
+
+TEST(SpanOnRanksInput, ARestartFileOfAnotherSceneIsBadInputOnEveryRank)
 {
   const std::string dir = fresh_directory("span_ranks_restart");
-  const ProcessResult r = run_beltsim(
-      span_case + "--set \"restart/file=" + dir + "/restart.bin\" --output " + dir, mpiexec + "2");
+  const ProcessResult r = run_beltsim(span_case +
+                                          "--set \"restart/file=" BELTSIM_SOURCE_DIR
+                                          "/cases/span_river_sand_ci.prm\" --output " +
+                                          dir,
+                                      mpiexec + "2");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("restart/file"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/parameters.prm"));
 }
 
 TEST(SpanOnRanksInput, CtrlCOnOneRankStopsAllAfterTheSameStepAndWrites)
