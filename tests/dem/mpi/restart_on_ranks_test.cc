@@ -119,7 +119,8 @@ protected:
   void SetUp() override
   {
     if (world_size() != 3)
-      GTEST_SKIP() << "runs on 3 ranks (ctest: dem_mpi_restart_on_ranks_test)";
+      FAIL() << "needs 3 MPI ranks, not " << world_size()
+             << " (ctest: dem_mpi_restart_on_ranks_test runs it on 3)";
   }
 
   static inline MPI_Comm two_ = MPI_COMM_NULL;
