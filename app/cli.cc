@@ -204,7 +204,7 @@ int run(const std::vector<std::string>& argv)
   if (ranks > 1 && !command->runs_on_ranks())
     throw InputError("beltsim " + command->name() + " runs on one MPI rank, not " +
                      std::to_string(ranks) +
-                     " (on ranks: beltsim bench, beltsim rig, beltsim span)");
+                     " (on ranks: beltsim bench, beltsim diagnose, beltsim rig, beltsim span)");
 
   // Only now, with the input known good, is anything written, by rank 0 alone.
   const RunContext context{shared_output_dir(args, rank), rank, ranks};

@@ -80,11 +80,18 @@ nlohmann::json DiagnoseCommand::run(const RunContext& context)
 {
   dem::InterruptGuard interrupt;
   start_ = now();
+  rank_ = context.rank;
+  ranks_ = context.ranks;
+  batch_ = RigRunBatch(rank_, ranks_);
   simulate();
+  // Every rank holds every run and so reaches the same diagnosis (and the same refinement runs,
+  // which it shares); rank 0 reports it.
   const diagnosis::Diagnosis d = analyse();
   const nlohmann::json summary = summarise(d);
-  report(d);
-  write(context, summary, d);
+  if (rank_ == 0) {
+    report(d);
+    write(context, summary, d);
+  }
   return summary;
 }
 
@@ -95,29 +102,46 @@ void DiagnoseCommand::simulate()
   cycles_ = diagnosis_.cycles_to_simulate(frequency_);
   case_.dem.apply_threads();
   packings_.resize(diagnosis_.seeds);
-  for (int k = 0; k < diagnosis_.seeds; ++k) {
-    RigRun run =
-        case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_, pads_,
-                  "diagnose: base run " + std::to_string(k + 1), {nullptr, &packings_[k]});
+  for (int k = 0; k < diagnosis_.seeds; ++k)
+    batch_.add(
+        [this, k](std::string* keep) {
+          return case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_,
+                           pads_, label("base run " + std::to_string(k + 1)), {nullptr, keep});
+        },
+        &packings_[k]);
+  for (RigRun& run : batch_.run()) {
     clock_ = run.clock;
     base_.push_back(std::move(run.pads));
     ++simulations_;
   }
-  // One DEM parameter changed on the base runs' packings: common random numbers.
+  // One DEM parameter changed on the first seeds' packings: common random numbers.
+  std::vector<diagnosis::MechanismKind> kinds;
   for (diagnosis::MechanismKind kind : diagnosis_.mechanisms) {
     if (!diagnosis::needs_simulation(kind))
       continue;
     const diagnosis::DemPerturbation p = diagnosis::dem_perturbation(kind);
-    for (int k = 0; k < diagnosis_.seeds; ++k) {
-      RigRun run = case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
-                             case_.dem.settings.time_step, cycles_, pads_,
-                             "diagnose: " + p.parameter + " + " + std::to_string(p.step) +
-                                 ", run " + std::to_string(k + 1),
-                             packing_of(kind, k));
-      perturbed_[kind].push_back(std::move(run.pads));
-      ++simulations_;
+    for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
+      batch_.add([this, kind, p, k](std::string*) {
+        return case_.run(
+            seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
+            case_.dem.settings.time_step, cycles_, pads_,
+            label(p.parameter + " + " + std::to_string(p.step) + ", run " + std::to_string(k + 1)),
+            packing_of(kind, k));
+      });
+      kinds.push_back(kind);
     }
   }
+  std::vector<RigRun> runs = batch_.run();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    perturbed_[kinds[i]].push_back(std::move(runs[i].pads));
+    ++simulations_;
+  }
+}
+
+std::string DiagnoseCommand::label(const std::string& what) const
+{
+  return (ranks_ > 1 ? "rank " + std::to_string(rank_) + ": " : std::string()) +
+         "diagnose: " + what;
 }
 
 PackingSource DiagnoseCommand::packing_of(diagnosis::MechanismKind kind, int seed) const
@@ -161,15 +185,18 @@ std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::M
   } else {
     return nullptr; // an operator that is exact on the traces
   }
+  char what[160];
+  for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
+    std::snprintf(what, sizeof what, "refining, %s = %.6g %s, run %d", p.parameter.c_str(),
+                  reference + p.step, p.unit.c_str(), k + 1);
+    batch_.add([this, at_estimate, kind, k, text = std::string(what)](std::string*) {
+      return at_estimate.run(seed_of(case_, k), at_estimate.material, case_.dem.settings.time_step,
+                             cycles_, pads_, label(text), packing_of(kind, k));
+    });
+  }
   std::vector<diagnosis::PadTraces> runs;
-  char label[160];
-  for (int k = 0; k < diagnosis_.seeds; ++k) {
-    std::snprintf(label, sizeof label, "diagnose: refining, %s = %.6g %s, run %d",
-                  p.parameter.c_str(), reference + p.step, p.unit.c_str(), k + 1);
-    runs.push_back(at_estimate
-                       .run(seed_of(case_, k), at_estimate.material, case_.dem.settings.time_step,
-                            cycles_, pads_, label, packing_of(kind, k))
-                       .pads);
+  for (RigRun& run : batch_.run()) {
+    runs.push_back(std::move(run.pads));
     ++simulations_;
   }
   return std::make_unique<diagnosis::DemMechanism>(p, reference, base_, std::move(runs));
@@ -262,6 +289,8 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"realignment_cycles", d.realignment},
       {"cycles_used", d.cycles},
       {"seeds", diagnosis_.seeds},
+      {"signature_seeds", diagnosis_.signature_seeds},
+      {"ranks", ranks_},
       {"z", d.z},
       {"phase_bins", d.phase_bins},
       {"traces", traces},

@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "app/parameters/diagnosis_parameters.h"
 #include "app/rig_case.h"
+#include "app/rig_run_batch.h"
 #include "diagnosis/diagnosis.h"
 
 #include <map>
@@ -25,6 +26,8 @@ public:
   void declare_parameters(dealii::ParameterHandler& prm) const override;
   void parse_parameters(dealii::ParameterHandler& prm) override;
   nlohmann::json run(const RunContext& context) override;
+  // Each simulation whole on one rank (RigRunBatch): the result is the serial one.
+  bool runs_on_ranks() const override { return true; }
 
 private:
   // The steps of run(), in order.
@@ -34,6 +37,8 @@ private:
   std::unique_ptr<diagnosis::Mechanism> refine(const diagnosis::Mechanism& chosen, double u);
   // The packing a run of mechanism `kind` with packing seed number `seed` starts from.
   PackingSource packing_of(diagnosis::MechanismKind kind, int seed) const;
+  // A run's progress label, with the rank that runs it.
+  std::string label(const std::string& what) const;
   nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
   void report(const diagnosis::Diagnosis& d) const; // stdout
   void write(const RunContext& context, const nlohmann::json& summary,
@@ -42,6 +47,9 @@ private:
   RigCase case_;
   DiagnosisParameters diagnosis_;
   double frequency_ = 0.0;
+
+  int rank_ = 0, ranks_ = 1;
+  RigRunBatch batch_{0, 1};
 
   // Set by simulate().
   std::vector<std::string> pads_; // recorded pads, canonical

@@ -51,6 +51,32 @@ void SynthCommand::parse_parameters(dealii::ParameterHandler& prm)
     const double change = *synth_.effect_size - mechanism_reference(case_.material, *synth_.effect);
     with_mechanism(case_.material, *synth_.effect, change); // checks the material allows it
   }
+  if (synth_.effect && !diagnosis::needs_simulation(*synth_.effect) && synth_.effect_size) {
+    // Most operators' ranges do not depend on the simulated pressures: check those now, before
+    // anything runs; saturation and the noise floor are pressures and wait for the truth run.
+    const auto at = [&](double pressure) {
+      diagnosis::TraceContext c;
+      c.reference_pressure = c.peak_pressure = pressure;
+      c.stroke = case_.rig.drive.stroke;
+      return diagnosis::make_trace_mechanism(*synth_.effect, c);
+    };
+    const auto one = at(1.0), two = at(2.0);
+    if (one->reported(one->lower()) == two->reported(two->lower()) &&
+        one->reported(one->upper()) == two->reported(two->upper()))
+      coordinate_of(*one, *synth_.effect_size);
+  }
+}
+
+double SynthCommand::coordinate_of(const diagnosis::Mechanism& op, double value)
+{
+  // reported(u) is affine in u.
+  const double r0 = op.reported(0.0), r1 = op.reported(1.0);
+  const double u = (value - r0) / (r1 - r0);
+  if (!(u >= op.lower() && u <= op.upper()))
+    throw InputError("synth/effect size: " + std::to_string(value) + " lies outside " +
+                     op.parameter() + " in [" + std::to_string(op.reported(op.lower())) + ", " +
+                     std::to_string(op.reported(op.upper())) + "]");
+  return u;
 }
 
 SynthCommand::Recording SynthCommand::record(const RigRun& truth,
@@ -148,14 +174,7 @@ nlohmann::json SynthCommand::run(const RunContext& context)
     op = diagnosis::make_trace_mechanism(
         *effect, diagnosis::trace_context({truth.pads}, truth.clock, case_.rig.drive.stroke));
     if (synth_.effect_size) {
-      // reported(u) is affine in u.
-      const double r0 = op->reported(0.0), r1 = op->reported(1.0);
-      u = (*synth_.effect_size - r0) / (r1 - r0);
-      if (u < op->lower() || u > op->upper())
-        throw InputError("synth/effect size: " + std::to_string(*synth_.effect_size) +
-                         " lies outside " + op->parameter() + " in [" +
-                         std::to_string(op->reported(op->lower())) + ", " +
-                         std::to_string(op->reported(op->upper())) + "]");
+      u = coordinate_of(*op, *synth_.effect_size);
     } else {
       double lo = 0.0, hi = op->upper();
       for (int k = 0; k < 40; ++k) {

@@ -35,6 +35,9 @@ private:
   // Rise of the RMSE of the recorded pad means against `reference` with the effect at u.
   double rmse_rise(const RigRun& truth, const RigRun& reference, const diagnosis::Mechanism& effect,
                    double u, double full_scale) const;
+  // The internal coordinate u of `value` of operator `op`'s parameter; throws InputError when it
+  // lies outside the operator's range.
+  static double coordinate_of(const diagnosis::Mechanism& op, double value);
 
   RigCase case_;
   SynthParameters synth_;

@@ -27,14 +27,39 @@ DemPerturbation dem_perturbation(MechanismKind kind)
 
 DemMechanism::DemMechanism(DemPerturbation perturbation, double reference,
                            std::vector<PadTraces> base, std::vector<PadTraces> perturbed)
-    : p_(std::move(perturbation)), reference_(reference), base_(std::move(base)),
-      perturbed_(std::move(perturbed))
+    : p_(std::move(perturbation)), reference_(reference)
 {
   if (p_.step == 0.0)
     throw std::invalid_argument(name() + ": a perturbation of zero has no signature");
-  if (base_.size() != perturbed_.size())
-    throw std::invalid_argument(name() + ": " + std::to_string(perturbed_.size()) +
-                                " perturbed runs for " + std::to_string(base_.size()) + " seeds");
+  if (perturbed.empty() || perturbed.size() > base.size())
+    throw std::invalid_argument(name() + ": " + std::to_string(perturbed.size()) +
+                                " perturbed runs for " + std::to_string(base.size()) + " seeds");
+  for (std::size_t s = 0; s < perturbed.size(); ++s) {
+    PadTraces d = perturbed[s];
+    for (std::size_t p = 0; p < d.size(); ++p) {
+      const auto& b = base[s].at(p).value;
+      const std::size_t n = std::min(d[p].value.size(), b.size());
+      d[p].time.resize(n);
+      d[p].value.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        d[p].value[i] -= b[i];
+    }
+    difference_.push_back(std::move(d));
+  }
+  mean_difference_ = difference_.front();
+  for (std::size_t p = 0; p < mean_difference_.size(); ++p) {
+    std::vector<double>& m = mean_difference_[p].value;
+    for (const PadTraces& d : difference_)
+      m.resize(std::min(m.size(), d[p].value.size()));
+    mean_difference_[p].time.resize(m.size());
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      double sum = 0.0;
+      for (const PadTraces& d : difference_)
+        sum += d[p].value[i];
+      m[i] = sum / static_cast<double>(difference_.size());
+    }
+  }
+  base_seeds_ = base.size();
 }
 
 double DemMechanism::lower() const
@@ -45,16 +70,19 @@ double DemMechanism::lower() const
 
 PadTraces DemMechanism::apply(const PadTraces& pads, std::size_t seed, double u) const
 {
+  if (seed >= base_seeds_)
+    throw std::out_of_range(name() + ": seed " + std::to_string(seed) + " of " +
+                            std::to_string(base_seeds_));
+  const PadTraces& d = seed < difference_.size() ? difference_[seed] : mean_difference_;
   PadTraces out = pads;
   const double w = u / p_.step;
   for (std::size_t p = 0; p < out.size(); ++p) {
-    const auto& b = base_.at(seed).at(p).value;
-    const auto& q = perturbed_.at(seed).at(p).value;
-    const std::size_t n = std::min({out[p].value.size(), b.size(), q.size()});
+    const auto& q = d.at(p).value;
+    const std::size_t n = std::min(out[p].value.size(), q.size());
     out[p].time.resize(n);
     out[p].value.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-      out[p].value[i] += w * (q[i] - b[i]);
+      out[p].value[i] += w * q[i];
   }
   return out;
 }

@@ -2,7 +2,9 @@
 // A mechanism of the granular material or its walls, whose signature only a simulation gives:
 // the runs with the parameter changed by `step` minus the runs as they are, seed by seed.  Both
 // sets use the same seeds and so the same packings (common random numbers): seed noise cancels
-// in the difference, and only the mechanism's effect remains.
+// in the difference, and only the mechanism's effect remains.  The perturbed runs may cover
+// only the first seeds (`diagnosis/signature seeds`): the noise model needs more packings than
+// a difference of one bed with itself does.
 
 #include "diagnosis/mechanism.h"
 
@@ -29,7 +31,8 @@ DemPerturbation dem_perturbation(MechanismKind kind);
 class DemMechanism : public Mechanism
 {
 public:
-  // `base` and `perturbed` hold one PadTraces per seed, sampled at the same times.
+  // `base` holds one PadTraces per seed, `perturbed` one for each of the first seeds (at least
+  // one), sampled at the same times.
   DemMechanism(DemPerturbation perturbation, double reference, std::vector<PadTraces> base,
                std::vector<PadTraces> perturbed);
 
@@ -41,13 +44,16 @@ public:
   // No further than three steps from the runs, either way: the response is linear between them.
   double lower() const override;
   double upper() const override { return 3.0 * std::abs(p_.step); }
-  // p' = p + (u / step) (p_perturbed - p_base) of this seed, sample by sample.
+  // p' = p + (u / step) (p_perturbed - p_base) of this seed, sample by sample; a seed without a
+  // perturbed run takes the mean difference of those with one.
   PadTraces apply(const PadTraces& pads, std::size_t seed, double u) const override;
 
 private:
   DemPerturbation p_;
   double reference_;
-  std::vector<PadTraces> base_, perturbed_;
+  std::vector<PadTraces> difference_; // p_perturbed - p_base by perturbed seed
+  PadTraces mean_difference_;
+  std::size_t base_seeds_ = 0;
 };
 
 } // namespace beltsim::diagnosis

@@ -75,9 +75,13 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                     "pads, or rig.h5); --recording \"PAD=FILE\" on the command line, repeated, "
                     "replaces the list. PAD: left bottom, "
                     "left top, right bottom, right top, bottom, top.");
-  declare_quantity(prm, "seeds", "3", Integer(3, 64), "-",
-                   "Simulations of the case with different packings (common to every "
-                   "mechanism's perturbed runs).");
+  declare_quantity(prm, "seeds", "6", Integer(3, 64), "-",
+                   "Simulations of the case with different packings: the simulated mean and "
+                   "the packing spread of the noise model (a 10 mm rig needs 6).");
+  declare_quantity(prm, "signature seeds", "3", Integer(1, 64), "-",
+                   "The first seeds whose packings each DEM mechanism reruns with its parameter "
+                   "changed (at most diagnosis/seeds): the difference of one bed with itself "
+                   "needs fewer packings than the spread does.");
   prm.declare_entry("mechanisms", default_mechanisms, dealii::Patterns::Anything(),
                     "Candidate mechanisms, comma-separated, from: rolling_resistance, cohesion, "
                     "end_wall_friction, belt_friction, size_spread (one perturbed run per seed "
@@ -102,6 +106,10 @@ void DiagnosisParameters::parse(dealii::ParameterHandler& prm, double frequency)
 {
   prm.enter_subsection("diagnosis");
   seeds = prm.get_integer("seeds");
+  signature_seeds = prm.get_integer("signature seeds");
+  if (signature_seeds > seeds)
+    throw InputError("diagnosis/signature seeds: " + std::to_string(signature_seeds) +
+                     " is more than diagnosis/seeds; allowed 1 to " + std::to_string(seeds));
   simulated_cycles = prm.get_integer("simulated cycles");
   settings.phase_bins = prm.get_integer("phase bins");
   settings.discarded_cycles = prm.get_integer("discarded cycles");

@@ -15,7 +15,8 @@ namespace beltsim::app {
 struct DiagnosisParameters
 {
   std::vector<recordings::PadRecording> recordings; ///< read, in SI, one per pad
-  int seeds = 3;
+  int seeds = 6;           ///< packings of the case: the mean and the packing spread
+  int signature_seeds = 3; ///< the first seeds, rerun perturbed for each DEM mechanism
   std::vector<diagnosis::MechanismKind> mechanisms;
   int simulated_cycles = 0; ///< 0: as many as the longest recording holds
   diagnosis::DiagnosisSettings settings;

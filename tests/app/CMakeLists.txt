@@ -14,3 +14,6 @@ beltsim_test(shear_cli_test SOURCES shear_cli_test.cc LIBS beltsim_run_process)
 add_dependencies(shear_cli_test beltsim)
 beltsim_test(diagnose_cli_test SOURCES diagnose_cli_test.cc LIBS beltsim_run_process)
 add_dependencies(diagnose_cli_test beltsim)
+# The diagnosis on 1, 2 and 3 ranks against its serial run (tests/CMakeLists.txt,
+# beltsim_ranks_test).
+beltsim_ranks_test(diagnose_ranks_test SOURCE diagnose_ranks_test.cc TEST diagnose_ranks)

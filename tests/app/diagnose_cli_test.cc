@@ -42,6 +42,10 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
   expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");
   expect_bad_input("synth " + rig_case + "--set synth/effect=cohesion", "synth/effect size");
   expect_bad_input("synth " + rig_case + "--set synth/effect=sensor_glue", "synth/effect");
+  // A gain of 0.1 read as a change: out of range, known before any run.
+  expect_bad_input("synth " + rig_case +
+                       "--set synth/effect=sensor_gain --set \"synth/effect size=0.1\"",
+                   "lies outside sensor/gain");
 }
 
 // The commands end to end on a hysteresis of 25 % over-read while unloading, about three times
@@ -66,8 +70,8 @@ TEST(DiagnoseCommand, NamesAHysteresisInSynthesisedRecordings)
   for (const char* pad : {"left bottom", "left top", "right bottom", "right top"})
     recordings +=
         std::string(" --recording \"") + pad + "=" + truth["files"][pad].get<std::string>() + "\"";
-  const ProcessResult r =
-      run_beltsim("diagnose " + rig_case + cheap + recordings + " --json --output " + dir + "/d");
+  const ProcessResult r = run_beltsim("diagnose " + rig_case + cheap + "--set diagnosis/seeds=3" +
+                                      recordings + " --json --output " + dir + "/d");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto d = r.summary();
   for (const char* key : {"mismatch", "located", "mechanism", "parameter", "estimate", "ci_low",

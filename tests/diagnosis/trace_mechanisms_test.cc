@@ -90,6 +90,30 @@ TEST(DemMechanism, IsLinearBetweenTheBaseAndThePerturbedRuns)
   EXPECT_NEAR(m.lower(), -0.3, 1e-15);
 }
 
+// Perturbed runs of the first two of three seeds (diagnosis/signature seeds): each of those
+// seeds takes its own difference, the third the mean of the two, so that the mean over seeds
+// moves by the mean difference.
+TEST(DemMechanism, GivesASeedWithoutAPerturbedRunTheMeanDifference)
+{
+  const PadTraces base = sine();
+  PadTraces up_40 = base, up_60 = base;
+  for (std::size_t i = 0; i < base[0].value.size(); ++i) {
+    up_40[0].value[i] += 40.0;
+    up_60[0].value[i] += 60.0;
+  }
+  const DemMechanism m(dem_perturbation(MechanismKind::end_wall_friction), 0.3, {base, base, base},
+                       {up_40, up_60});
+  EXPECT_NEAR(m.apply(base, 0, 0.1)[0].value[7], base[0].value[7] + 40.0, 1e-9);
+  EXPECT_NEAR(m.apply(base, 1, 0.1)[0].value[7], base[0].value[7] + 60.0, 1e-9);
+  EXPECT_NEAR(m.apply(base, 2, 0.1)[0].value[7], base[0].value[7] + 50.0, 1e-9);
+  EXPECT_THROW(m.apply(base, 3, 0.1), std::out_of_range);
+  EXPECT_THROW(
+      DemMechanism(dem_perturbation(MechanismKind::end_wall_friction), 0.3, {base}, {up_40, up_60}),
+      std::invalid_argument);
+  EXPECT_THROW(DemMechanism(dem_perturbation(MechanismKind::end_wall_friction), 0.3, {base}, {}),
+               std::invalid_argument);
+}
+
 TEST(MechanismNames, AreTheFixedOnesAndUnknownNamesAreRefused)
 {
   EXPECT_EQ(mechanism_kind("sensor_creep"), MechanismKind::sensor_creep);

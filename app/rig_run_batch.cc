@@ -1,0 +1,131 @@
+#include "app/rig_run_batch.h"
+
+#include "dem/core/binary_archive.h"
+#include "dem/system/interrupt.h"
+
+#include <algorithm>
+#include <mpi.h>
+#include <sstream>
+#include <stdexcept>
+
+namespace beltsim::app {
+namespace {
+
+enum Outcome : int
+{
+  done = 0,
+  interrupted = 1,
+  failed = 2
+};
+
+std::string bytes_of(const RigRun& r, const std::string& packing)
+{
+  std::ostringstream out(std::ios::binary);
+  dem::OutputArchive a(out);
+  a.put<std::uint64_t>(r.pads.size());
+  for (const analysis::Series& s : r.pads) {
+    a.put_string(s.name);
+    a.put_vector(s.time);
+    a.put_vector(s.value);
+  }
+  a.put(r.clock.frequency);
+  a.put(r.clock.t_start);
+  a.put(r.clock.discard);
+  a.put<std::uint64_t>(r.particles);
+  a.put(r.seconds);
+  a.put_string(packing);
+  return std::move(out).str();
+}
+
+RigRun from_bytes(const std::string& bytes, std::string* packing)
+{
+  std::istringstream in(bytes, std::ios::binary);
+  dem::InputArchive a(in);
+  RigRun r;
+  r.pads.resize(a.get<std::uint64_t>());
+  for (analysis::Series& s : r.pads) {
+    s.name = a.get_string();
+    s.time = a.get_vector<double>();
+    s.value = a.get_vector<double>();
+  }
+  r.clock.frequency = a.get<double>();
+  r.clock.t_start = a.get<double>();
+  r.clock.discard = a.get<double>();
+  r.particles = a.get<std::uint64_t>();
+  r.seconds = a.get<double>();
+  std::string kept = a.get_string();
+  if (packing)
+    *packing = std::move(kept);
+  return r;
+}
+
+void broadcast(std::string& bytes, int root)
+{
+  std::uint64_t n = bytes.size();
+  MPI_Bcast(&n, 1, MPI_UINT64_T, root, MPI_COMM_WORLD);
+  bytes.resize(n);
+  // In pieces: MPI counts are ints, and a 10 mm rig's packing is megabytes.
+  constexpr std::size_t piece = std::size_t{1} << 30;
+  for (std::size_t at = 0; at < n; at += piece)
+    MPI_Bcast(bytes.data() + at, static_cast<int>(std::min<std::uint64_t>(piece, n - at)), MPI_CHAR, root,
+              MPI_COMM_WORLD);
+}
+
+} // namespace
+
+void RigRunBatch::add(Run run, std::string* keep)
+{
+  entries_.push_back({std::move(run), keep});
+}
+
+std::vector<RigRun> RigRunBatch::run()
+{
+  std::vector<Entry> entries = std::move(entries_);
+  entries_.clear();
+  std::vector<RigRun> results;
+  if (ranks_ <= 1) {
+    for (const Entry& e : entries)
+      results.push_back(e.run(e.keep));
+    return results;
+  }
+  const std::size_t first_rank = next_rank_;
+  next_rank_ = (next_rank_ + entries.size()) % static_cast<std::size_t>(ranks_);
+  auto owner = [&](std::size_t i) { return static_cast<int>((first_rank + i) % ranks_); };
+  std::vector<std::string> bytes(entries.size());
+  int outcome = done;
+  std::string message;
+  for (std::size_t i = 0; i < entries.size() && outcome == done; ++i) {
+    if (owner(i) != rank_)
+      continue;
+    try {
+      std::string packing;
+      const RigRun r = entries[i].run(entries[i].keep ? &packing : nullptr);
+      bytes[i] = bytes_of(r, packing);
+    } catch (const dem::Interrupted&) {
+      outcome = interrupted;
+    } catch (const std::exception& e) {
+      outcome = failed;
+      message = "rank " + std::to_string(rank_) + ": " + e.what();
+    }
+  }
+  // Every rank learns the worst outcome before any waits for another's results.
+  int worst = outcome;
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (worst == interrupted) {
+    dem::InterruptGuard::request(); // the ranks not signalled exit as interrupted too
+    throw dem::Interrupted();
+  }
+  if (worst == failed) {
+    int first = outcome == failed ? rank_ : ranks_;
+    MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    broadcast(message, first);
+    throw std::runtime_error(message);
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    broadcast(bytes[i], owner(i));
+    results.push_back(from_bytes(bytes[i], entries[i].keep));
+  }
+  return results;
+}
+
+} // namespace beltsim::app
