@@ -8,7 +8,6 @@
 #include "app/parameters/dem_parameters.h"
 #include "app/parameters/material_parameters.h"
 #include "app/parameters/pad_parameters.h"
-#include "app/parameters/snapshot_parameters.h"
 #include "app/parameters/trough_parameters.h"
 #include "coupling/span_simulation.h"
 #include "trough/trough_fill.h"

@@ -37,6 +37,13 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
       missing += (missing.empty() ? "" : ", ") + png.filename().string();
   if (status == 0 && missing.empty())
     return true;
+  // The scripts' exit code when the run stopped before anything it draws (figure_file.py).
+  constexpr int nothing_to_plot = 3;
+  if (status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == nothing_to_plot) {
+    std::cerr << "beltsim: plot skipped: " << script
+              << " has nothing to draw yet; the other outputs are complete.\n";
+    return false;
+  }
   std::cerr << "beltsim: plot failed: " << script;
   if (status == -1 || !WIFEXITED(status))
     std::cerr << " could not be run";

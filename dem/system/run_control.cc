@@ -73,9 +73,12 @@ void RunControl::report()
       done > 0 ? spent / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
   char line[256];
   std::snprintf(line, sizeof line,
-                "%s: %s%st = %.4g s, step %ld/%ld%s, %.3g particle-steps/s, ETA %.0f s%s",
+                "%s: %s%st = %.4g s, step %ld/%ld%s, %.3g particle-steps/s%s, ETA %.0f s%s",
                 label_.c_str(), stage_.c_str(), stage_.empty() ? "" : ", ", dem_.time(), done,
-                total, staged ? " of the stage" : "", particle_steps_ / elapsed, std::max(0.0, eta),
+                total, staged ? " of the stage" : "", particle_steps_ / elapsed,
+                // The rate of this rank's particles: a total would need a reduction at a step
+                // that the ranks, reporting by their own clocks, do not share.
+                dem_.distributed() ? " on this rank" : "", std::max(0.0, eta),
                 staged ? " (stage)" : "");
   *out_ << line;
   if (status_)

@@ -10,7 +10,7 @@ import h5py
 import matplotlib.pyplot as plt
 import numpy as np
 
-from figure_file import save_figure
+from figure_file import nothing_to_plot, save_figure
 
 
 def shade_states(ax, x, k, k_rigid, width):
@@ -21,6 +21,8 @@ def shade_states(ax, x, k, k_rigid, width):
 
 def main(h5_path, out_dir):
     with h5py.File(h5_path, "r") as f:
+        if any(key not in f or len(f[key]) == 0 for key in ("profiles/x", "history/iteration")):
+            nothing_to_plot("plot_span.py: no profile yet (the run stopped before its first window)")
         x = f["profiles/x"][:]
         p = {s: f[f"profiles/{s}_wing_pressure"][:] for s in ("left", "right")}
         k = {s: f[f"profiles/{s}_lateral_ratio"][:] for s in ("left", "right")}

@@ -71,6 +71,8 @@ inline nlohmann::json interrupted_on_one_of_two_ranks(const std::string& mpiexec
                   "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir + "/" +
                       signal_after + " " + std::to_string(seconds) + " " + mpiexec + " -np 2");
   EXPECT_EQ(r.exit_code, 130) << r.err;
+  // A plot with nothing to draw yet is skipped, not blamed on python.
+  EXPECT_EQ(r.err.find("plot failed"), std::string::npos) << r.err;
   nlohmann::json summary;
   if (std::ifstream in(dir + "/summary.json"); in)
     in >> summary;
