@@ -259,6 +259,12 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
                       {"before_Pa", t.before},
                       {"after_Pa", t.after}});
   const bool named = std::isfinite(d.estimate);
+  const nlohmann::json besides = d.besides.mechanism.empty()
+                                     ? nlohmann::json(nullptr)
+                                     : nlohmann::json{{"mechanism", d.besides.mechanism},
+                                                      {"lm", d.besides.lm},
+                                                      {"p_value", d.besides.p_value},
+                                                      {"step_estimate", d.besides.estimate}};
   return {
       {"mismatch", d.mismatch},
       {"located", located},
@@ -280,6 +286,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"chi2", d.global.chi2},
       {"chi2_null_mean", d.global.null_mean},
       {"not_separable", inseparable},
+      {"besides", besides},
       {"heldout_pad", d.heldout_pad},
       {"heldout_cycles_rmse_before_Pa", d.heldout_cycles_rmse_before},
       {"heldout_cycles_rmse_after_Pa", d.heldout_cycles_rmse_after},

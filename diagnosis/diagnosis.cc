@@ -145,6 +145,42 @@ std::string format_windows(const std::vector<LocatedWindow>& located)
   return s;
 }
 
+// The named mechanism's partner (a sensor has several effects): each other candidate's score
+// test against what the fitted mechanism leaves, with the fitted one's own direction there
+// projected out, so that its curvature (saturation's kink) is not another's to explain.  The
+// significant one with the largest LM, Bonferroni over the others; empty if none.
+Besides besides_the_fitted(const std::vector<const Mechanism*>& mechanisms, std::size_t named,
+                           const Mechanism& fitted, double u, const SimulationModel& model,
+                           const std::vector<std::size_t>& all, const ProjectedFrame& frame,
+                           const std::vector<Eigen::VectorXd>& signatures, const CycleCells& cells,
+                           double alpha)
+{
+  const CellEstimate rec = recording_estimate(cells);
+  const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, model.cells(&fitted, u).mean));
+  const double h = 0.1 * std::abs(fitted.step());
+  const double lo = std::max(fitted.lower(), u - h), hi = std::min(fitted.upper(), u + h);
+  const Eigen::VectorXd own = (projected_change(fitted, model, all, frame, hi) -
+                               projected_change(fitted, model, all, frame, lo))
+                                  .normalized();
+  Besides out;
+  for (std::size_t k = 0; k < mechanisms.size(); ++k) {
+    if (k == named)
+      continue;
+    const Mechanism& m = *mechanisms[k];
+    const Eigen::VectorXd z = signatures[k] - signatures[k].dot(own) * own;
+    if (z.norm() <= 1e-6 * signatures[k].norm())
+      continue; // parallel: nothing of its own
+    const Score s = score_test(residual, z);
+    if ((m.lower() >= 0.0 && s.step < 0.0) || (m.upper() <= 0.0 && s.step > 0.0))
+      continue;
+    const double p = std::min(1.0, static_cast<double>(mechanisms.size() - 1) *
+                                       robust_score_p(frame, residual, z.normalized(), cells, rec));
+    if (p < alpha && s.lm > out.lm)
+      out = {m.name(), s.lm, p, m.reported(std::clamp(s.step, m.lower(), m.upper()))};
+  }
+  return out;
+}
+
 } // namespace
 
 Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& settings)
@@ -322,6 +358,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
+    out.besides = besides_the_fitted(input.mechanisms, order[0], *fitted, fit.u, model, all,
+                                     frame, signatures, fitted_cells, settings.alpha);
     return model.cells(fitted, fit.u);
   }()
                                       : base;
@@ -397,6 +435,14 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   100.0 * (out.heldout_rmse_after / out.heldout_rmse_before - 1.0));
   }
   out.sentence = buffer;
+  if (!out.besides.mechanism.empty()) {
+    std::snprintf(buffer, sizeof buffer,
+                  "  Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g; "
+                  "one step from today's model: %.4g).",
+                  out.besides.mechanism.c_str(), out.besides.lm, out.besides.p_value,
+                  out.besides.estimate);
+    out.sentence += buffer;
+  }
   return out;
 }
 

@@ -52,6 +52,16 @@ struct RankedMechanism
   double estimate = 0.0; // one Gauss-Newton step from today's model, in the parameter's units
 };
 
+// A second mechanism besides the best (a sensor has several): its score test given the best,
+// with the best's signature projected out too.
+struct Besides
+{
+  std::string mechanism; // empty: no other candidate is significant given the best
+  double lm = 0.0;
+  double p_value = 1.0;  // Bonferroni over the other candidates
+  double estimate = 0.0; // one Gauss-Newton step, in the parameter's units
+};
+
 struct Inseparable
 {
   std::string a, b;
@@ -86,6 +96,7 @@ struct Diagnosis
   double first_estimate = 0.0;
   std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
+  Besides besides;                                              // when a mechanism is named
   std::vector<std::pair<std::string, double>> detection_limits; // in the parameter's units
   std::string heldout_pad;
   double heldout_rmse_before = 0.0, heldout_rmse_after = 0.0; // [Pa]

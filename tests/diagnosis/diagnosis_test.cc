@@ -2,7 +2,8 @@
 // effects"): every operator mechanism concealed at a 12.5 % rise of the global RMSE is named
 // top-1 with a CI covering the truth; a null control reports `none` in at least 19 of 20 noise
 // draws; an effect at half its detection limit is `none`; an effect outside the library is
-// `unexplained`; two confounded mechanisms are `not_separable`.
+// `unexplained`; two confounded mechanisms are `not_separable`; of two effects at once, the
+// second is found besides the first.
 
 #include "diagnosis/dem_mechanism.h"
 #include "diagnosis/diagnosis.h"
@@ -115,6 +116,8 @@ TEST_P(Concealed, IsNamedTopOneWithACiCoveringTheTruth)
   EXPECT_GE(d.ci_high, truth);
   // The fit is validated on data it did not see.
   EXPECT_LT(d.heldout_rmse_after, d.heldout_rmse_before);
+  // One effect, one name: nothing else is significant besides it.
+  EXPECT_EQ(d.besides.mechanism, "") << d.besides.lm;
 }
 
 INSTANTIATE_TEST_SUITE_P(TraceMechanisms, Concealed, ::testing::ValuesIn(trace_kinds),
@@ -236,6 +239,29 @@ TEST(Realignment, PutsAnAsymmetricMechanismsRecordingBackOnTheRigsClock)
   EXPECT_LT(std::abs(after), std::abs(before) / 3.0);
   EXPECT_LE(d.ci_low, gen->reported(u));
   EXPECT_GE(d.ci_high, gen->reported(u));
+}
+
+// Two effects at once, as a real rig has them: a 1 % under-travel and a 6 % over-read while
+// unloading, each concealed at a 12.5 % rise of the RMSE.  The stronger is named and fitted, and
+// the other is found besides it, in what the fitted one leaves.
+TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirst)
+{
+  for (std::uint64_t draw = 0; draw < 3; ++draw) {
+    const Case c(101 + draw);
+    const auto under_travel = generator(c.rig, MechanismKind::rig_compliance);
+    const auto hysteresis = generator(c.rig, MechanismKind::sensor_hysteresis);
+    const std::uint64_t noise = 202 + draw;
+    const double u = concealed_size(c.rig, *under_travel, noise, concealed_rise);
+    const double h = concealed_size(c.rig, *hysteresis, noise, concealed_rise);
+    std::mt19937_64 rng(noise);
+    const Diagnosis d = c.run(c.rig.recording(
+        rng, [&](PadTraces p) { return hysteresis->apply(under_travel->apply(p, 0, u), 0, h); }));
+    SCOPED_TRACE(d.sentence);
+    EXPECT_EQ(d.mechanism, "rig_compliance");
+    EXPECT_EQ(d.besides.mechanism, "sensor_hysteresis");
+    EXPECT_LT(d.besides.p_value, 0.01);
+    EXPECT_GT(d.besides.estimate, 0.0);
+  }
 }
 
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
