@@ -67,8 +67,8 @@ void broadcast(std::string& bytes, int root)
   // In pieces: MPI counts are ints, and a 10 mm rig's packing is megabytes.
   constexpr std::size_t piece = std::size_t{1} << 30;
   for (std::size_t at = 0; at < n; at += piece)
-    MPI_Bcast(bytes.data() + at, static_cast<int>(std::min<std::uint64_t>(piece, n - at)), MPI_CHAR, root,
-              MPI_COMM_WORLD);
+    MPI_Bcast(bytes.data() + at, static_cast<int>(std::min<std::uint64_t>(piece, n - at)), MPI_CHAR,
+              root, MPI_COMM_WORLD);
 }
 
 } // namespace
