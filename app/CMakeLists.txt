@@ -23,6 +23,7 @@ add_library(beltsim_app STATIC
   parameters/trough_parameters.cc
   rig_case.cc
   rig_run_batch.cc
+  rig_run_cache.cc
   rig_command.cc
   shear_command.cc
   span_command.cc

@@ -57,6 +57,34 @@ std::string markdown_map(const diagnosis::Diagnosis& d, int bins)
   return md.str();
 }
 
+// The case's parameters as a .prm, without subsection diagnosis: what the runs depend on.
+std::string without_diagnosis(dealii::ParameterHandler& prm)
+{
+  std::ostringstream all;
+  prm.print_parameters(all, dealii::ParameterHandler::ShortPRM);
+  std::istringstream lines(all.str());
+  std::string out;
+  int depth = 0, skipping_from = -1;
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+    const std::string word = line.substr(indent);
+    if (word.rfind("subsection ", 0) == 0) {
+      if (skipping_from < 0 && depth == 0 && word == "subsection diagnosis")
+        skipping_from = depth;
+      ++depth;
+    } else if (word == "end") {
+      --depth;
+      if (skipping_from == depth) {
+        skipping_from = -1;
+        continue;
+      }
+    }
+    if (skipping_from < 0)
+      out += line + "\n";
+  }
+  return out;
+}
+
 } // namespace
 
 void DiagnoseCommand::declare_parameters(dealii::ParameterHandler& prm) const
@@ -74,6 +102,7 @@ void DiagnoseCommand::parse_parameters(dealii::ParameterHandler& prm)
   for (diagnosis::MechanismKind k : diagnosis_.mechanisms)
     if (diagnosis::needs_simulation(k))
       with_mechanism(case_.material, k, diagnosis::dem_perturbation(k).step); // checks it
+  case_text_ = without_diagnosis(prm);
 }
 
 nlohmann::json DiagnoseCommand::run(const RunContext& context)
@@ -83,6 +112,7 @@ nlohmann::json DiagnoseCommand::run(const RunContext& context)
   rank_ = context.rank;
   ranks_ = context.ranks;
   batch_ = RigRunBatch(rank_, ranks_);
+  cache_ = RigRunCache(diagnosis_.run_cache, case_text_, case_.dem.apply_threads());
   simulate();
   // Every rank holds every run and so reaches the same diagnosis (and the same refinement runs,
   // which it shares); rank 0 reports it.
@@ -105,14 +135,19 @@ void DiagnoseCommand::simulate()
   for (int k = 0; k < diagnosis_.seeds; ++k)
     batch_.add(
         [this, k](std::string* keep) {
-          return case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step, cycles_,
-                           pads_, label("base run " + std::to_string(k + 1)), {nullptr, keep});
+          return cache_.run(describe("seed " + std::to_string(seed_of(case_, k)) + ", filled"),
+                            keep, [&](std::string* kept) {
+                              return case_.run(seed_of(case_, k), case_.material,
+                                               case_.dem.settings.time_step, cycles_, pads_,
+                                               label("base run " + std::to_string(k + 1)),
+                                               {nullptr, kept});
+                            });
         },
         &packings_[k]);
   for (RigRun& run : batch_.run()) {
     clock_ = run.clock;
     base_.push_back(std::move(run.pads));
-    ++simulations_;
+    count(run);
   }
   // One DEM parameter changed on the first seeds' packings: common random numbers.
   std::vector<diagnosis::MechanismKind> kinds;
@@ -122,11 +157,14 @@ void DiagnoseCommand::simulate()
     const diagnosis::DemPerturbation p = diagnosis::dem_perturbation(kind);
     for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
       batch_.add([this, kind, p, k](std::string*) {
-        return case_.run(
-            seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
-            case_.dem.settings.time_step, cycles_, pads_,
-            label(p.parameter + " + " + std::to_string(p.step) + ", run " + std::to_string(k + 1)),
-            packing_of(kind, k));
+        return cache_.run(
+            describe_change(p.parameter, p.step, kind, k), nullptr, [&](std::string*) {
+              return case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
+                               case_.dem.settings.time_step, cycles_, pads_,
+                               label(p.parameter + " + " + std::to_string(p.step) + ", run " +
+                                     std::to_string(k + 1)),
+                               packing_of(kind, k));
+            });
       });
       kinds.push_back(kind);
     }
@@ -134,8 +172,31 @@ void DiagnoseCommand::simulate()
   std::vector<RigRun> runs = batch_.run();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     perturbed_[kinds[i]].push_back(std::move(runs[i].pads));
-    ++simulations_;
+    count(runs[i]);
   }
+}
+
+void DiagnoseCommand::count(const RigRun& run)
+{
+  ++(run.reused ? reused_ : simulations_);
+}
+
+std::string DiagnoseCommand::describe(const std::string& run) const
+{
+  std::string pads;
+  for (const std::string& p : pads_)
+    pads += (pads.empty() ? "" : ", ") + p;
+  return run + ", " + std::to_string(cycles_) + " cycles of " + pads;
+}
+
+std::string DiagnoseCommand::describe_change(const std::string& parameter, double change,
+                                             diagnosis::MechanismKind kind, int seed) const
+{
+  char text[200];
+  std::snprintf(text, sizeof text, "%s %+.17g, %s of seed %llu", parameter.c_str(), change,
+                packing_of(kind, seed).from ? "the packing" : "filled",
+                static_cast<unsigned long long>(seed_of(case_, seed)));
+  return describe(text);
 }
 
 std::string DiagnoseCommand::label(const std::string& what) const
@@ -189,15 +250,18 @@ std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::M
   for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
     std::snprintf(what, sizeof what, "refining, %s = %.6g %s, run %d", p.parameter.c_str(),
                   reference + p.step, p.unit.c_str(), k + 1);
-    batch_.add([this, at_estimate, kind, k, text = std::string(what)](std::string*) {
-      return at_estimate.run(seed_of(case_, k), at_estimate.material, case_.dem.settings.time_step,
-                             cycles_, pads_, label(text), packing_of(kind, k));
+    batch_.add([this, at_estimate, kind, k, p, text = std::string(what)](std::string*) {
+      return cache_.run(describe_change(p.parameter, p.step, kind, k), nullptr, [&](std::string*) {
+        return at_estimate.run(seed_of(case_, k), at_estimate.material,
+                               case_.dem.settings.time_step, cycles_, pads_, label(text),
+                               packing_of(kind, k));
+      });
     });
   }
   std::vector<diagnosis::PadTraces> runs;
   for (RigRun& run : batch_.run()) {
     runs.push_back(std::move(run.pads));
-    ++simulations_;
+    count(run);
   }
   return std::make_unique<diagnosis::DemMechanism>(p, reference, base_, std::move(runs));
 }
@@ -278,6 +342,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"heldout_rmse_before_Pa", d.heldout_rmse_before},
       {"heldout_rmse_after_Pa", d.heldout_rmse_after},
       {"simulations", simulations_},
+      {"reused_runs", reused_},
       {"wall_s", now() - start_},
       // Beyond the keys of issue 14:
       {"unit", named ? nlohmann::json(d.unit) : nlohmann::json(nullptr)},
@@ -307,8 +372,10 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
 
 void DiagnoseCommand::report(const diagnosis::Diagnosis& d) const
 {
-  std::printf("Diagnosis: %d recorded cycles at %.4f Hz, %d simulations\n", d.cycles,
-              d.recording_clock.frequency, simulations_);
+  std::printf("Diagnosis: %d recorded cycles at %.4f Hz, %d simulations%s\n", d.cycles,
+              d.recording_clock.frequency, simulations_,
+              reused_ > 0 ? (", " + std::to_string(reused_) + " runs from the run cache").c_str()
+                          : "");
   std::printf("  global test: chi^2 %.1f (%.1f expected), p = %.3g -> %s\n", d.global.chi2,
               d.global.null_mean, d.p_value, d.mismatch ? "mismatch" : "no mismatch");
   for (const diagnosis::LocatedWindow& w : d.located)

@@ -7,6 +7,7 @@
 #include "app/parameters/diagnosis_parameters.h"
 #include "app/rig_case.h"
 #include "app/rig_run_batch.h"
+#include "app/rig_run_cache.h"
 #include "diagnosis/diagnosis.h"
 
 #include <map>
@@ -39,6 +40,12 @@ private:
   PackingSource packing_of(diagnosis::MechanismKind kind, int seed) const;
   // A run's progress label, with the rank that runs it.
   std::string label(const std::string& what) const;
+  // What defines a run besides the case, for the run cache: `run`, or the change of `parameter`
+  // (in its units) on seed number `seed`'s packing or fill.
+  std::string describe(const std::string& run) const;
+  std::string describe_change(const std::string& parameter, double change,
+                              diagnosis::MechanismKind kind, int seed) const;
+  void count(const RigRun& run); // simulated or reused
   nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
   void report(const diagnosis::Diagnosis& d) const; // stdout
   void write(const RunContext& context, const nlohmann::json& summary,
@@ -50,6 +57,8 @@ private:
 
   int rank_ = 0, ranks_ = 1;
   RigRunBatch batch_{0, 1};
+  std::string case_text_; // the case's parameters without subsection diagnosis
+  RigRunCache cache_{{}, {}, 1};
 
   // Set by simulate().
   std::vector<std::string> pads_; // recorded pads, canonical
@@ -58,8 +67,9 @@ private:
   std::vector<std::string> packings_; // the base runs' filled rigs, by seed (PackingSource)
   std::map<diagnosis::MechanismKind, std::vector<diagnosis::PadTraces>> perturbed_;
   analysis::CycleClock clock_;
-  int simulations_ = 0;
-  double start_ = 0.0; // steady-clock seconds at the start of run()
+  int simulations_ = 0; // runs simulated
+  int reused_ = 0;      // runs read from the run cache
+  double start_ = 0.0;  // steady-clock seconds at the start of run()
 };
 
 } // namespace beltsim::app

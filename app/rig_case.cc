@@ -3,6 +3,7 @@
 #include "analysis/series.h"
 #include "app/input_error.h"
 #include "app/parameters/fill_parameters.h"
+#include "dem/core/binary_archive.h"
 #include "dem/system/interrupt.h"
 #include "recordings/pad_names.h"
 #include "rig/rig_simulation.h"
@@ -109,6 +110,52 @@ RigRun RigCase::run(std::uint64_t seed, const MaterialParameters& run_material, 
   out.particles = sim.fill_report().particles;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+std::string rig_run_bytes(const RigRun& r, const std::string& packing)
+{
+  std::ostringstream out(std::ios::binary);
+  dem::OutputArchive a(out);
+  a.put<std::uint64_t>(r.pads.size());
+  for (const analysis::Series& s : r.pads) {
+    a.put_string(s.name);
+    a.put_vector(s.time);
+    a.put_vector(s.value);
+  }
+  a.put(r.clock.frequency);
+  a.put(r.clock.t_start);
+  a.put(r.clock.discard);
+  a.put<std::uint64_t>(r.particles);
+  a.put(r.seconds);
+  a.put(r.reused);
+  a.put_string(packing);
+  return std::move(out).str();
+}
+
+RigRun rig_run_from_bytes(const std::string& bytes, std::string* packing)
+{
+  std::istringstream in(bytes, std::ios::binary);
+  dem::InputArchive a(in);
+  RigRun r;
+  const auto pads = a.get<std::uint64_t>();
+  if (pads > bytes.size())
+    throw std::runtime_error("not a rig run: " + std::to_string(pads) + " pads");
+  r.pads.resize(pads);
+  for (analysis::Series& s : r.pads) {
+    s.name = a.get_string();
+    s.time = a.get_vector<double>();
+    s.value = a.get_vector<double>();
+  }
+  r.clock.frequency = a.get<double>();
+  r.clock.t_start = a.get<double>();
+  r.clock.discard = a.get<double>();
+  r.particles = a.get<std::uint64_t>();
+  r.seconds = a.get<double>();
+  r.reused = a.get<bool>();
+  std::string kept = a.get_string();
+  if (packing)
+    *packing = std::move(kept);
+  return r;
 }
 
 MaterialParameters with_mechanism(MaterialParameters m, diagnosis::MechanismKind kind,

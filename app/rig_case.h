@@ -25,7 +25,14 @@ struct RigRun
   analysis::CycleClock clock; // of `pads`: t_start = 0, the case's discarded cycles
   std::size_t particles = 0;
   double seconds = 0.0; // wall time of the run
+  bool reused = false;  // read from a run cache (RigRunCache), not simulated
 };
+
+// A run and the filled rig it kept (empty if none) as bytes, and back (the packing into
+// `packing` when set): for the ranks' broadcasts and the run cache.  Throws std::runtime_error
+// for bytes that are not a run.
+std::string rig_run_bytes(const RigRun& run, const std::string& packing);
+RigRun rig_run_from_bytes(const std::string& bytes, std::string* packing);
 
 // Where a run's packing comes from and where it goes: filled from the seed when `from` is null,
 // else read from a filled rig's restart (RigSimulation::write_restart after fill()); `keep`, when

@@ -1,6 +1,5 @@
 #include "app/rig_run_batch.h"
 
-#include "dem/core/binary_archive.h"
 #include "dem/system/interrupt.h"
 
 #include <algorithm>
@@ -17,47 +16,6 @@ enum Outcome : int
   interrupted = 1,
   failed = 2
 };
-
-std::string bytes_of(const RigRun& r, const std::string& packing)
-{
-  std::ostringstream out(std::ios::binary);
-  dem::OutputArchive a(out);
-  a.put<std::uint64_t>(r.pads.size());
-  for (const analysis::Series& s : r.pads) {
-    a.put_string(s.name);
-    a.put_vector(s.time);
-    a.put_vector(s.value);
-  }
-  a.put(r.clock.frequency);
-  a.put(r.clock.t_start);
-  a.put(r.clock.discard);
-  a.put<std::uint64_t>(r.particles);
-  a.put(r.seconds);
-  a.put_string(packing);
-  return std::move(out).str();
-}
-
-RigRun from_bytes(const std::string& bytes, std::string* packing)
-{
-  std::istringstream in(bytes, std::ios::binary);
-  dem::InputArchive a(in);
-  RigRun r;
-  r.pads.resize(a.get<std::uint64_t>());
-  for (analysis::Series& s : r.pads) {
-    s.name = a.get_string();
-    s.time = a.get_vector<double>();
-    s.value = a.get_vector<double>();
-  }
-  r.clock.frequency = a.get<double>();
-  r.clock.t_start = a.get<double>();
-  r.clock.discard = a.get<double>();
-  r.particles = a.get<std::uint64_t>();
-  r.seconds = a.get<double>();
-  std::string kept = a.get_string();
-  if (packing)
-    *packing = std::move(kept);
-  return r;
-}
 
 void broadcast(std::string& bytes, int root)
 {
@@ -100,7 +58,7 @@ std::vector<RigRun> RigRunBatch::run()
     try {
       std::string packing;
       const RigRun r = entries[i].run(entries[i].keep ? &packing : nullptr);
-      bytes[i] = bytes_of(r, packing);
+      bytes[i] = rig_run_bytes(r, packing);
     } catch (const dem::Interrupted&) {
       outcome = interrupted;
     } catch (const std::exception& e) {
@@ -123,7 +81,7 @@ std::vector<RigRun> RigRunBatch::run()
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     broadcast(bytes[i], owner(i));
-    results.push_back(from_bytes(bytes[i], entries[i].keep));
+    results.push_back(rig_run_from_bytes(bytes[i], entries[i].keep));
   }
   return results;
 }

@@ -97,6 +97,11 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                    "Relative range about the drive frequency searched by the sine fit.");
   declare_quantity(prm, "significance", "0.01", Double(1e-6, 0.2), "-",
                    "Level of the global test of 'no mismatch'.");
+  prm.declare_entry("run cache", "", dealii::Patterns::Anything(),
+                    "Folder that keeps every simulation of the diagnosis by what defines it (the "
+                    "case, the run's change, the threads, the binary), so that a diagnosis of "
+                    "another recording of the same case, or an interrupted one started again, "
+                    "reuses them; empty: none.");
   prm.declare_entry("held out pad", "", dealii::Patterns::Anything(),
                     "Recorded pad left out of the fit for validation; empty: the last one.");
   prm.leave_subsection();
@@ -116,6 +121,11 @@ void DiagnosisParameters::parse(dealii::ParameterHandler& prm, double frequency)
   settings.frequency_range = prm.get_double("frequency range");
   settings.alpha = prm.get_double("significance");
   const std::string held = trim(prm.get("held out pad"));
+  run_cache = trim(prm.get("run cache"));
+  if (!run_cache.empty() && std::filesystem::exists(run_cache) &&
+      !std::filesystem::is_directory(run_cache))
+    throw InputError("diagnosis/run cache: " + run_cache.string() +
+                     " is a file; a folder (or a path where one can be made) is needed");
   mechanisms.clear();
   for (const std::string& name : split(prm.get("mechanisms"), ',')) {
     try {

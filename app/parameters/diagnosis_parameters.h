@@ -8,6 +8,7 @@
 #include "recordings/pad_recording.h"
 
 #include <deal.II/base/parameter_handler.h>
+#include <filesystem>
 #include <vector>
 
 namespace beltsim::app {
@@ -18,7 +19,8 @@ struct DiagnosisParameters
   int seeds = 6;           ///< packings of the case: the mean and the packing spread
   int signature_seeds = 3; ///< the first seeds, rerun perturbed for each DEM mechanism
   std::vector<diagnosis::MechanismKind> mechanisms;
-  int simulated_cycles = 0; ///< 0: as many as the longest recording holds
+  int simulated_cycles = 0;        ///< 0: as many as the longest recording holds
+  std::filesystem::path run_cache; ///< empty: none (RigRunCache)
   diagnosis::DiagnosisSettings settings;
 
   static void declare(dealii::ParameterHandler& prm);

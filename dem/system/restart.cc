@@ -1,6 +1,7 @@
 #include "dem/system/restart.h"
 
 #include "dem/core/binary_archive.h"
+#include "dem/core/byte_hash.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -147,14 +148,6 @@ std::string bytes_of(F&& write)
   OutputArchive a(block);
   write(a);
   return block.str();
-}
-
-std::uint64_t fnv1a(const std::string& bytes)
-{
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes)
-    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  return h;
 }
 
 // The file holds rank 0's copy of the meshes and sensors, so they must be the same on every

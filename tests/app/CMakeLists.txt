@@ -17,3 +17,5 @@ add_dependencies(diagnose_cli_test beltsim)
 # The diagnosis on 1, 2 and 3 ranks against its serial run (tests/CMakeLists.txt,
 # beltsim_ranks_test).
 beltsim_ranks_test(diagnose_ranks_test SOURCE diagnose_ranks_test.cc TEST diagnose_ranks)
+# The diagnosis's run cache, serially and on 2 ranks.
+beltsim_ranks_test(diagnose_cache_test SOURCE diagnose_cache_test.cc TEST diagnose_cache)

@@ -2,6 +2,7 @@
 // so the diagnosis on 1, 2 and 3 ranks is the serial one, value for value.  On 2 ranks the
 // perturbed runs of a DEM mechanism start from packings that the other rank filled.
 #include "tests/app/runs_on_ranks.h"
+#include "tests/app/tiny_diagnosis.h"
 
 #include <gtest/gtest.h>
 
@@ -9,34 +10,12 @@ namespace beltsim::test {
 namespace {
 
 const std::string mpiexec = BELTSIM_MPIEXEC;
-const std::string rig_case = BELTSIM_SOURCE_DIR "/cases/rig_river_sand.prm ";
-// About 300 particles of 20 mm at 10 Hz: seconds per run.
-const std::string tiny = "--set threads=1 --set \"material/particle diameter=0.02\" "
-                         "--set rig/frequency=10 --set \"fill/settle time=0.05\" "
-                         "--set \"fill/resettle time=0.02\" --set measurement/cycles=10 ";
-const std::string seeds = "--set diagnosis/seeds=3 --set \"diagnosis/signature seeds=2\" "
-                          "--set \"diagnosis/mechanisms=end_wall_friction, sensor_gain, "
-                          "rig_compliance\" ";
-
-std::string recordings()
-{
-  const std::string dir = fresh_directory("diagnose_ranks_synth");
-  const ProcessResult s = run_beltsim("synth " + rig_case + tiny +
-                                      "--set synth/effect=sensor_gain --set \"synth/effect "
-                                      "size=1.1\" --json --output " +
-                                      dir);
-  if (s.exit_code != 0)
-    throw std::runtime_error("synth failed:\n" + s.err);
-  std::string list;
-  for (const char* pad : {"left bottom", "left top", "right bottom", "right top"})
-    list += std::string(" --recording \"") + pad + "=" +
-            s.summary()["files"][pad].get<std::string>() + "\"";
-  return list + " ";
-}
 
 TEST(DiagnoseOnRanks, GivesTheSerialDiagnosisOnOneTwoAndThreeRanks)
 {
-  const RunsOnRanks runs(mpiexec + " ", "diagnose " + rig_case + tiny + seeds + recordings(),
+  const RunsOnRanks runs(mpiexec + " ",
+                         "diagnose " + tiny_rig + tiny_diagnosis +
+                             tiny_recordings("diagnose_ranks_synth"),
                          "diagnose_ranks");
   const nlohmann::json& serial = runs.summary(0);
   EXPECT_EQ(serial["simulations"].get<int>(), 5); // 3 seeds, 2 perturbed
@@ -52,7 +31,7 @@ TEST(DiagnoseOnRanks, GivesTheSerialDiagnosisOnOneTwoAndThreeRanks)
 TEST(DiagnoseOnRanks, BadInputExitsTwoOnEveryRank)
 {
   const ProcessResult r =
-      run_beltsim("diagnose " + rig_case + tiny + seeds +
+      run_beltsim("diagnose " + tiny_rig + tiny_diagnosis +
                       "--set \"diagnosis/signature seeds=4\" --recording \"left bottom=" +
                       BELTSIM_SOURCE_DIR "/tests/recordings/data/iscan-7.50-left_bottom.csv\"",
                   mpiexec + " -np 2");
@@ -66,7 +45,8 @@ TEST(DiagnoseOnRanks, CtrlCOnOneRankStopsEveryRank)
 {
   const std::string dir = fresh_directory("diagnose_ranks_interrupt");
   const ProcessResult r =
-      run_beltsim("diagnose " + rig_case + tiny + seeds + recordings() + "--output " + dir,
+      run_beltsim("diagnose " + tiny_rig + tiny_diagnosis +
+                      tiny_recordings("diagnose_ranks_synth") + "--output " + dir,
                   "bash " BELTSIM_SOURCE_DIR "/tests/rig/interrupt_one_rank.sh " + dir +
                       "/parameters.prm 1 " + mpiexec + " -np 2");
   EXPECT_EQ(r.exit_code, 130) << r.err;
