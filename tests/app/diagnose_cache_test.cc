@@ -1,6 +1,7 @@
 // `diagnosis/run cache`: a second diagnosis of the same case reuses every run and gives the same
-// diagnosis; another case reuses none; a damaged cache file is simulated again; a cache path
-// that is a file is bad input.  Serially and on 2 ranks, where each rank stores its own runs.
+// diagnosis; another case reuses none; a damaged cache file is simulated again; an interrupted
+// diagnosis continues from the runs it stored; a cache path that is a file is bad input.
+// Serially and on 2 ranks, where each rank stores its own runs.
 #include "tests/app/tiny_diagnosis.h"
 
 #include <filesystem>
@@ -66,6 +67,23 @@ TEST(RunCache, ReusesTheRunsOfTheSameCaseAndOnlyThose)
   EXPECT_EQ(repaired["simulations"], 5);
   expect_same_diagnosis(first, repaired);
   EXPECT_EQ(diagnose(recordings, cache)["reused_runs"], 5);
+}
+
+// Ctrl-C once the first run is stored: the diagnosis stops (exit 130), and started again with
+// the same cache it reads what was done and gives the diagnosis of an uninterrupted run.
+TEST(RunCache, AnInterruptedDiagnosisContinuesFromItsRuns)
+{
+  const std::string recordings = tiny_recordings("run_cache_interrupt_synth");
+  const std::string dir = fresh_directory("run_cache_interrupt");
+  const ProcessResult stopped = run_beltsim(
+      "diagnose " + tiny_rig + tiny_diagnosis + recordings + "--set \"diagnosis/run cache=" + dir +
+          "/runs\" --json",
+      "bash " BELTSIM_SOURCE_DIR "/tests/app/interrupt_when_files.sh " + dir + "/runs 1");
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
+  const nlohmann::json resumed = diagnose(recordings, dir + "/runs");
+  EXPECT_GE(resumed["reused_runs"].get<int>(), 1);
+  EXPECT_EQ(resumed["reused_runs"].get<int>() + resumed["simulations"].get<int>(), 5);
+  expect_same_diagnosis(diagnose(recordings, fresh_directory("run_cache_uninterrupted")), resumed);
 }
 
 TEST(RunCache, APathThatIsAFileIsBadInput)
