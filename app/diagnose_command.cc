@@ -130,20 +130,14 @@ void DiagnoseCommand::simulate()
   for (const recordings::PadRecording& r : diagnosis_.recordings)
     pads_.push_back(r.pad);
   cycles_ = diagnosis_.cycles_to_simulate(frequency_);
-  case_.dem.apply_threads();
   packings_.resize(diagnosis_.seeds);
   for (int k = 0; k < diagnosis_.seeds; ++k)
-    batch_.add(
-        [this, k](std::string* keep) {
-          return cache_.run(describe("seed " + std::to_string(seed_of(case_, k)) + ", filled"),
-                            keep, [&](std::string* kept) {
-                              return case_.run(seed_of(case_, k), case_.material,
-                                               case_.dem.settings.time_step, cycles_, pads_,
-                                               label("base run " + std::to_string(k + 1)),
-                                               {nullptr, kept});
-                            });
-        },
-        &packings_[k]);
+    add_run(describe("seed " + std::to_string(seed_of(case_, k)) + ", filled"), &packings_[k],
+            [this, k](std::string* keep) {
+              return case_.run(seed_of(case_, k), case_.material, case_.dem.settings.time_step,
+                               cycles_, pads_, label("base run " + std::to_string(k + 1)),
+                               {nullptr, keep});
+            });
   for (RigRun& run : batch_.run()) {
     clock_ = run.clock;
     base_.push_back(std::move(run.pads));
@@ -156,16 +150,14 @@ void DiagnoseCommand::simulate()
       continue;
     const diagnosis::DemPerturbation p = diagnosis::dem_perturbation(kind);
     for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
-      batch_.add([this, kind, p, k](std::string*) {
-        return cache_.run(
-            describe_change(p.parameter, p.step, kind, k), nullptr, [&](std::string*) {
-              return case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
-                               case_.dem.settings.time_step, cycles_, pads_,
-                               label(p.parameter + " + " + std::to_string(p.step) + ", run " +
-                                     std::to_string(k + 1)),
-                               packing_of(kind, k));
-            });
-      });
+      add_run(describe_change(p.parameter, p.step, kind, k), nullptr,
+              [this, kind, p, k](std::string*) {
+                return case_.run(seed_of(case_, k), with_mechanism(case_.material, kind, p.step),
+                                 case_.dem.settings.time_step, cycles_, pads_,
+                                 label(p.parameter + " + " + std::to_string(p.step) + ", run " +
+                                       std::to_string(k + 1)),
+                                 packing_of(kind, k));
+              });
       kinds.push_back(kind);
     }
   }
@@ -174,6 +166,13 @@ void DiagnoseCommand::simulate()
     perturbed_[kinds[i]].push_back(std::move(runs[i].pads));
     count(runs[i]);
   }
+}
+
+void DiagnoseCommand::add_run(std::string description, std::string* keep, RigRunBatch::Run simulate)
+{
+  batch_.add([this, description = std::move(description), simulate = std::move(simulate)](
+                 std::string* kept) { return cache_.run(description, kept, simulate); },
+             keep);
 }
 
 void DiagnoseCommand::count(const RigRun& run)
@@ -250,13 +249,12 @@ std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::M
   for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
     std::snprintf(what, sizeof what, "refining, %s = %.6g %s, run %d", p.parameter.c_str(),
                   reference + p.step, p.unit.c_str(), k + 1);
-    batch_.add([this, at_estimate, kind, k, p, text = std::string(what)](std::string*) {
-      return cache_.run(describe_change(p.parameter, p.step, kind, k), nullptr, [&](std::string*) {
-        return at_estimate.run(seed_of(case_, k), at_estimate.material,
-                               case_.dem.settings.time_step, cycles_, pads_, label(text),
-                               packing_of(kind, k));
-      });
-    });
+    add_run(describe_change(p.parameter, p.step, kind, k), nullptr,
+            [this, at_estimate, kind, k, text = std::string(what)](std::string*) {
+              return at_estimate.run(seed_of(case_, k), at_estimate.material,
+                                     case_.dem.settings.time_step, cycles_, pads_, label(text),
+                                     packing_of(kind, k));
+            });
   }
   std::vector<diagnosis::PadTraces> runs;
   for (RigRun& run : batch_.run()) {

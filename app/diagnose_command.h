@@ -45,6 +45,8 @@ private:
   std::string describe(const std::string& run) const;
   std::string describe_change(const std::string& parameter, double change,
                               diagnosis::MechanismKind kind, int seed) const;
+  // Adds a run that `description` defines to the batch, read from the run cache if it holds it.
+  void add_run(std::string description, std::string* keep, RigRunBatch::Run simulate);
   void count(const RigRun& run); // simulated or reused
   nlohmann::json summarise(const diagnosis::Diagnosis& d) const;
   void report(const diagnosis::Diagnosis& d) const; // stdout

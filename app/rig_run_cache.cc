@@ -69,10 +69,8 @@ RigRun RigRunCache::run(const std::string& what, std::string* keep,
                 << "); simulating it again\n";
     }
   }
-  std::string packing;
-  RigRun r = simulate(keep ? &packing : nullptr);
-  if (keep)
-    *keep = packing;
+  RigRun r = simulate(keep);
+  const std::string packing = keep ? *keep : std::string();
   try {
     std::filesystem::create_directories(dir_);
     std::ostringstream out(std::ios::binary);

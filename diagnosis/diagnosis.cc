@@ -149,14 +149,16 @@ std::string format_windows(const std::vector<LocatedWindow>& located)
 // test against what the fitted mechanism leaves, with the fitted one's own direction there
 // projected out, so that its curvature (saturation's kink) is not another's to explain.  The
 // significant one with the largest LM, Bonferroni over the others; empty if none.
+// `sim` is the model with the fitted mechanism at u, `cells` and `rec` the recording as the fit
+// aligns it.
 Besides besides_the_fitted(const std::vector<const Mechanism*>& mechanisms, std::size_t named,
                            const Mechanism& fitted, double u, const SimulationModel& model,
-                           const std::vector<std::size_t>& all, const ProjectedFrame& frame,
+                           const CellEstimate& sim, const std::vector<std::size_t>& all,
+                           const ProjectedFrame& frame,
                            const std::vector<Eigen::VectorXd>& signatures, const CycleCells& cells,
-                           double alpha)
+                           const CellEstimate& rec, double alpha)
 {
-  const CellEstimate rec = recording_estimate(cells);
-  const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, model.cells(&fitted, u).mean));
+  const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, sim.mean));
   const double h = 0.1 * std::abs(fitted.step());
   const double lo = std::max(fitted.lower(), u - h), hi = std::min(fitted.upper(), u + h);
   const Eigen::VectorXd own = (projected_change(fitted, model, all, frame, hi) -
@@ -358,9 +360,12 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
-    out.besides = besides_the_fitted(input.mechanisms, order[0], *fitted, fit.u, model, all,
-                                     frame, signatures, fitted_cells, settings.alpha);
-    return model.cells(fitted, fit.u);
+    CellEstimate after = model.cells(fitted, fit.u);
+    out.besides =
+        besides_the_fitted(input.mechanisms, order[0], *fitted, fit.u, model, after, all, frame,
+                           signatures, fitted_cells, recording_estimate(fitted_cells),
+                           settings.alpha);
+    return after;
   }()
                                       : base;
   if (!chosen)
@@ -437,7 +442,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   out.sentence = buffer;
   if (!out.besides.mechanism.empty()) {
     std::snprintf(buffer, sizeof buffer,
-                  "  Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g; "
+                  " Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g; "
                   "one step from today's model: %.4g).",
                   out.besides.mechanism.c_str(), out.besides.lm, out.besides.p_value,
                   out.besides.estimate);
