@@ -206,44 +206,38 @@ std::string DiagnoseCommand::label(const std::string& what) const
 
 PackingSource DiagnoseCommand::packing_of(diagnosis::MechanismKind kind, int seed) const
 {
-  // Other sizes are other particles: size_spread alone fills again (from the same seed).
-  if (kind == diagnosis::MechanismKind::size_spread)
+  // Other sizes are other particles: size_spread always fills again (from the same seed).
+  if (kind == diagnosis::MechanismKind::size_spread ||
+      (diagnosis_.poured_signatures && diagnosis::needs_simulation(kind)))
     return {};
   return {&packings_.at(seed), nullptr};
 }
 
 std::unique_ptr<diagnosis::Mechanism> DiagnoseCommand::refine(const diagnosis::Mechanism& chosen,
-                                                              double u)
+                                                              double value)
 {
   using diagnosis::MechanismKind;
   const MechanismKind kind = chosen.kind();
+  if (!diagnosis::needs_simulation(kind) && kind != MechanismKind::rig_compliance)
+    return nullptr; // an operator that is exact on the traces
+  const double reference = kind == MechanismKind::rig_compliance
+                               ? case_.rig.drive.stroke
+                               : mechanism_reference(case_.material, kind);
+  const double change = value - reference;
+  if (change == 0.0)
+    return nullptr;
+  diagnosis::DemPerturbation p{kind, chosen.parameter(), chosen.unit(), change};
   RigCase at_estimate = case_;
-  diagnosis::DemPerturbation p;
-  double reference = 0.0;
-  if (diagnosis::needs_simulation(kind)) {
-    p = diagnosis::dem_perturbation(kind);
-    // Within a tenth of the library's step the perturbed runs are the secant there already.
-    if (std::abs(u - p.step) < 0.1 * std::abs(p.step) || u == 0.0)
-      return nullptr;
-    p.step = u;
-    reference = mechanism_reference(case_.material, kind);
-    at_estimate.material = with_mechanism(case_.material, kind, u);
-  } else if (kind == MechanismKind::rig_compliance) {
-    // Under-travel as the drive makes it, where the library has only its first order.
-    reference = case_.rig.drive.stroke;
-    p = {kind, chosen.parameter(), chosen.unit(), -u * reference};
-    if (p.step == 0.0)
-      return nullptr;
-    at_estimate.rig.drive.stroke = reference + p.step;
+  if (kind == MechanismKind::rig_compliance) {
+    at_estimate.rig.drive.stroke = reference + change;
     try {
       at_estimate.rig.make_motion();
     } catch (const std::invalid_argument& e) {
-      std::cerr << "diagnose: the first estimate is kept; the drive cannot run it: " << e.what()
-                << "\n";
+      std::cerr << "diagnose: the estimate is kept; the drive cannot run it: " << e.what() << "\n";
       return nullptr;
     }
   } else {
-    return nullptr; // an operator that is exact on the traces
+    at_estimate.material = with_mechanism(case_.material, kind, change);
   }
   char what[160];
   for (int k = 0; k < diagnosis_.signature_seeds; ++k) {
@@ -286,7 +280,9 @@ diagnosis::Diagnosis DiagnoseCommand::analyse()
   input.simulation_clock = clock_;
   for (const auto& m : library)
     input.mechanisms.push_back(m.get());
-  input.refine = [this](const diagnosis::Mechanism& chosen, double u) { return refine(chosen, u); };
+  input.refine = [this](const diagnosis::Mechanism& chosen, double value) {
+    return refine(chosen, value);
+  };
   try {
     return diagnosis::diagnose(input, diagnosis_.settings);
   } catch (const std::invalid_argument& e) {
@@ -345,6 +341,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       // Beyond the keys of issue 14:
       {"unit", named ? nlohmann::json(d.unit) : nlohmann::json(nullptr)},
       {"first_estimate", finite_or_null(d.first_estimate)},
+      {"refinements", d.refinements},
       {"p_value", d.p_value},
       {"chi2", d.global.chi2},
       {"chi2_null_mean", d.global.null_mean},
@@ -416,9 +413,12 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
   if (std::isfinite(d.estimate))
     md << d.mechanism << ": " << d.parameter << " = " << d.estimate << " " << d.unit << " (95 % CI "
        << d.ci_low << " to " << d.ci_high << ")"
-       << (std::isfinite(d.first_estimate) ? ", refined with simulations at the first estimate, " +
-                                                 std::to_string(d.first_estimate) + " " + d.unit
-                                           : std::string())
+       << (std::isfinite(d.first_estimate)
+               ? ", refined " + std::to_string(d.refinements) +
+                     (d.refinements == 1 ? " time" : " times") +
+                     " with simulations at the estimate (the first was " +
+                     std::to_string(d.first_estimate) + " " + d.unit + ")"
+               : std::string())
        << "\n\n";
   md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
      << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "

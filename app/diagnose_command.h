@@ -34,8 +34,9 @@ private:
   // The steps of run(), in order.
   void simulate();                // seeds, and perturbed runs per DEM mechanism
   diagnosis::Diagnosis analyse(); // the method on the traces
-  // Runs of every seed with the chosen mechanism at its first estimate u (diagnosis::Refinement).
-  std::unique_ptr<diagnosis::Mechanism> refine(const diagnosis::Mechanism& chosen, double u);
+  // Runs of the signature seeds with the chosen mechanism's parameter at `value`, its estimate
+  // (diagnosis::Refinement).
+  std::unique_ptr<diagnosis::Mechanism> refine(const diagnosis::Mechanism& chosen, double value);
   // The packing a run of mechanism `kind` with packing seed number `seed` starts from.
   PackingSource packing_of(diagnosis::MechanismKind kind, int seed) const;
   // A run's progress label, with the rank that runs it.

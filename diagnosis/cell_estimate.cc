@@ -225,14 +225,19 @@ CellEstimate simulation_estimate(const std::vector<CycleCells>& seeds)
     swing_part += swing_packing * shape[p];
   const double rest_sum_net = std::max(0.0, rest_sum - within_sum);
   const double offset_net = std::max(0.0, between_sum - within_sum - swing_part - rest_sum_net);
+  // The seeds' mean errs by a packing's offset and swing over m as well, shared by the pad's
+  // cells like the recording's own: both enter the shared terms, (1 + 1/m) times a packing's.
+  // Only the rest and the cycle noise of the mean are the cells' own.
+  const double per_cell = std::max(0.0, between_sum - offset_net - swing_part);
+  const double shared = m > 1 ? 1.0 + 1.0 / m : 1.0;
   for (int p = 0; p < pads; ++p) {
     const double share = level_sum > 0.0 ? level[p] / level_sum : 1.0 / pads;
-    out.swing_packing[p] = swing_packing;
+    out.swing_packing[p] = shared * swing_packing;
     const double rest = share * rest_sum_net;
     for (int b = 0; b < bins; ++b) {
       const std::size_t k = p * bins + b;
-      out.variance[k] = std::max(share * between_sum, within[p]) / m + rest;
-      out.packing[k] = share * offset_net;
+      out.variance[k] = std::max(share * per_cell, within[p]) / m + rest;
+      out.packing[k] = shared * share * offset_net;
     }
     double drift_between = 0.0, drift_within = 0.0;
     for (const auto& d : seed_drifts) {

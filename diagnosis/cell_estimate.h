@@ -20,9 +20,10 @@ struct CellEstimate
   // of the simulated ones no cycle-to-cycle spread of the recording shows.  A packing offsets a
   // pad's whole cycle and scales its swing (docs/diagnosis.md, step 2): `packing` is the
   // variance of the offset [Pa^2] in each of the pad's cells, `swing_packing` the variance of the
-  // relative swing scale [-] per pad, and `swing_loading` what a unit scale adds to each cell,
-  // the pad's cycle shape about its mean [Pa] (0 for drift cells).  What is left of a packing's
-  // difference, cell by cell, is in `variance`.
+  // relative swing scale [-] per pad, both of another packing against the mean of m (a packing's
+  // times 1 + 1/m: the mean errs by them too), and `swing_loading` what a unit scale adds to
+  // each cell, the pad's cycle shape about its mean [Pa] (0 for drift cells).  What is left of a
+  // packing's difference, cell by cell, is in `variance`.
   std::vector<double> packing;
   std::vector<double> swing_packing; // per pad
   std::vector<double> swing_loading;

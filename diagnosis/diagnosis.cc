@@ -331,13 +331,24 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     MechanismFit fit = fit_on(rec_cells, *chosen);
     const Mechanism* fitted = chosen;
     // A linear response from one perturbed run (or a first-order operator) is biased at an
-    // estimate several steps away: fit again to the secant through runs at the estimate.
-    if (input.refine)
-      refined = input.refine(*chosen, fit.u);
-    if (refined) {
-      out.first_estimate = chosen->reported(fit.u);
-      fit = fit_on(rec_cells, *refined);
+    // estimate several steps away: fit again to the secant through runs at the estimate, and
+    // again while the estimate leaves the secant's runs (the refinement says when it is there).
+    for (int pass = 0; input.refine && pass < settings.refinements; ++pass) {
+      // A DEM mechanism's signature, and every refinement, is the secant through runs at its
+      // step: within a tenth of that step of the estimate, they are at the estimate already.
+      const bool secant = pass > 0 || needs_simulation(fitted->kind());
+      if (fit.u == 0.0 ||
+          (secant && std::abs(fit.u - fitted->step()) < 0.1 * std::abs(fitted->step())))
+        break;
+      std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));
+      if (!next)
+        break;
+      if (!refined)
+        out.first_estimate = chosen->reported(fit.u);
+      refined = std::move(next);
       fitted = refined.get();
+      fit = fit_on(rec_cells, *fitted);
+      ++out.refinements;
     }
     // Step 1 put the recording's fundamental on the simulation's.  A mechanism that is
     // asymmetric in phase (hysteresis, creep, lag) moves the fundamental of both: align again on

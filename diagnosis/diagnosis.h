@@ -28,12 +28,14 @@ struct DiagnosisSettings
   int gap_cycles = 1;              // between training and held-out cycles
   double heldout_share = 0.3;      // of the recording's cycles, the last ones
   int heldout_pad = -1;            // index into the pads; -1: the last
+  int refinements = 2;             // at most, of the chosen mechanism's secant (Refinement)
 };
 
-// Simulations at the first estimate u of the chosen mechanism (internal coordinate): the
-// mechanism whose signature is the secant through today's runs and runs at u, or nullptr where
-// the signature is exact already (the sensor operators) or u is too small to run.
-using Refinement = std::function<std::unique_ptr<Mechanism>(const Mechanism& chosen, double u)>;
+// Simulations at the chosen mechanism's estimate `value` (in its parameter's units): the
+// mechanism whose signature is the secant through today's runs and runs at that value, its
+// internal coordinate the parameter's change, or nullptr where the signature is exact already
+// (the sensor operators) or the runs cannot be made.  `chosen` may be an earlier refinement.
+using Refinement = std::function<std::unique_ptr<Mechanism>(const Mechanism& chosen, double value)>;
 
 struct DiagnosisInput
 {
@@ -94,6 +96,7 @@ struct Diagnosis
   // The estimate from the library's signature, before the refinement with simulations at it
   // (NaN without a refinement).
   double first_estimate = 0.0;
+  int refinements = 0; // secants through runs at the estimate that replaced the signature
   std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
   Besides besides;                                              // when a mechanism is named

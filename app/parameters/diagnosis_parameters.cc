@@ -82,6 +82,15 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                    "The first seeds whose packings each DEM mechanism reruns with its parameter "
                    "changed (at most diagnosis/seeds): the difference of one bed with itself "
                    "needs fewer packings than the spread does.");
+  prm.declare_entry("signature packing", "kept", dealii::Patterns::Selection("kept|poured"),
+                    "Where a DEM mechanism's perturbed runs start: kept, from the base runs' "
+                    "filled rigs (the material's effect on a given bed; the packing cancels); "
+                    "poured, filling again from the same seed (the effect includes how the "
+                    "changed material packs, and so does another packing's spread). size_spread "
+                    "always pours.");
+  declare_quantity(prm, "refinements", "2", Integer(0, 5), "-",
+                   "At most so many refits of a named DEM mechanism or rig_compliance to the "
+                   "secant through runs at its estimate (each costs a run per signature seed).");
   prm.declare_entry("mechanisms", default_mechanisms, dealii::Patterns::Anything(),
                     "Candidate mechanisms, comma-separated, from: rolling_resistance, cohesion, "
                     "end_wall_friction, belt_friction, size_spread (one perturbed run per seed "
@@ -115,6 +124,8 @@ void DiagnosisParameters::parse(dealii::ParameterHandler& prm, double frequency)
   if (signature_seeds > seeds)
     throw InputError("diagnosis/signature seeds: " + std::to_string(signature_seeds) +
                      " is more than diagnosis/seeds; allowed 1 to " + std::to_string(seeds));
+  poured_signatures = prm.get("signature packing") == "poured";
+  settings.refinements = prm.get_integer("refinements");
   simulated_cycles = prm.get_integer("simulated cycles");
   settings.phase_bins = prm.get_integer("phase bins");
   settings.discarded_cycles = prm.get_integer("discarded cycles");

@@ -32,8 +32,10 @@ TEST(SimulationEstimate, SeparatesAPackingsOffsetFromItsSwingScale)
   double offsets = 0.0;
   for (int p = 0; p < 4; ++p)
     offsets += e.packing[p * bins];
-  EXPECT_NEAR(offsets / (4 * 90.0 * 90.0), 1.0, 0.34);
-  EXPECT_NEAR(e.swing_packing[0] / (0.13 * 0.13), 1.0, 0.34);
+  // Another packing against the mean of 40: the variance of a packing's times 1 + 1/40.
+  const double against_mean = 1.0 + 1.0 / 40;
+  EXPECT_NEAR(offsets / (4 * 90.0 * 90.0 * against_mean), 1.0, 0.34);
+  EXPECT_NEAR(e.swing_packing[0] / (0.13 * 0.13 * against_mean), 1.0, 0.34);
   // The swing's loading is the pad's cycle shape about its mean.
   EXPECT_NEAR(e.swing_loading[5], testing::SyntheticRig::swing(0, 5.5 / bins), 40.0);
 }

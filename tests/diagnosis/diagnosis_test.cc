@@ -20,7 +20,7 @@ namespace {
 
 using testing::SyntheticRig;
 
-constexpr int seeds = 3;
+constexpr int seeds = 6;                 // the default of diagnosis/seeds
 constexpr double concealed_rise = 0.125; // of the global RMSE, the middle of issue 14's 10-15 %
 
 const std::vector<MechanismKind> trace_kinds = {
@@ -88,6 +88,16 @@ PadTraces recording_with(const SyntheticRig& rig, const Mechanism* m, double u,
   if (!m)
     return rig.recording(rng, {});
   return rig.recording(rng, [&](PadTraces p) { return m->apply(p, 0, u); });
+}
+
+std::pair<double, double> mean_and_sd(const std::vector<double>& x)
+{
+  double mean = 0.0, sq = 0.0;
+  for (double v : x)
+    mean += v / x.size();
+  for (double v : x)
+    sq += (v - mean) * (v - mean) / (x.size() - 1);
+  return {mean, std::sqrt(sq)};
 }
 
 class Concealed : public ::testing::TestWithParam<MechanismKind>
@@ -170,8 +180,9 @@ TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
 // A DEM mechanism whose response is not linear: the change of the cycle's shape grows as
 // w + w^2 / 4 with the parameter's change w (in library steps).  Its perturbed run at one step
 // says 1.25 per step, so the linear fit overestimates a truth of w = 2 (effect 3) at w = 2.4;
-// the runs at that first estimate give the secant 1.6 per step, and the refit lands at 1.875.
-TEST(RefinedDemMechanism, RunsAtTheFirstEstimateRemoveMostOfTheLinearBias)
+// the runs at that first estimate give the secant 1.6 per step and the refit 1.875, the runs
+// there 1.47 per step and 2.043.
+TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
 {
   const Case c(909);
   const auto effect = [](double w) { return w + 0.25 * w * w; };
@@ -198,19 +209,21 @@ TEST(RefinedDemMechanism, RunsAtTheFirstEstimateRemoveMostOfTheLinearBias)
 
   DiagnosisInput in{c.rig.pads, recording, c.sim, c.rig.simulation_clock(), {&rolling}, {}};
   int refinements = 0;
-  in.refine = [&](const Mechanism& chosen, double u) -> std::unique_ptr<Mechanism> {
+  in.refine = [&](const Mechanism& chosen, double value) -> std::unique_ptr<Mechanism> {
     ++refinements;
     DemPerturbation at = dem_perturbation(chosen.kind());
-    at.step = u;
-    return std::make_unique<DemMechanism>(at, 0.3, c.sim, runs_at(u / step.step));
+    at.step = value - 0.3;
+    return std::make_unique<DemMechanism>(at, 0.3, c.sim, runs_at(at.step / step.step));
   };
   const Diagnosis d = diagnose(in, DiagnosisSettings{});
   SCOPED_TRACE(d.sentence);
   ASSERT_EQ(d.mechanism, "rolling_resistance");
-  EXPECT_EQ(refinements, 1);
-  // Without noise: first 0.3 + 0.24 = 0.54, refined 0.3 + 0.1875 = 0.4875 against the truth 0.5.
-  // The noise moves both estimates alike, so the refit's move is what must match the secant's.
-  EXPECT_NEAR(d.first_estimate - d.estimate, 0.0525, 0.25 * 0.0525);
+  // Without noise: first 0.3 + 0.24 = 0.54; the secant there gives 0.4875, the secant at that
+  // 0.50426, a tenth of a step from it, where the iteration stops, against the truth 0.5.
+  EXPECT_EQ(refinements, 2);
+  EXPECT_EQ(d.refinements, 2);
+  // The noise moves all estimates alike, so the refits' move is what must match the secants'.
+  EXPECT_NEAR(d.first_estimate - d.estimate, 0.0357, 0.25 * 0.0357);
   EXPECT_LT(std::abs(d.estimate - truth), std::abs(d.first_estimate - truth));
   EXPECT_LE(d.ci_low, truth);
   EXPECT_GE(d.ci_high, truth);
@@ -267,12 +280,20 @@ TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirst)
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
 {
   int none = 0;
+  std::vector<double> ratio;
   for (std::uint64_t draw = 0; draw < 20; ++draw) {
     const Case c(1000 + draw);
     const Diagnosis d = c.run(recording_with(c.rig, nullptr, 0.0, 2000 + draw));
     none += d.mechanism == "none";
+    ratio.push_back(d.global.chi2 / d.global.null_mean);
   }
   EXPECT_GE(none, 19);
+  // The omnibus chi^2 is calibrated: its mean over the draws is its null mean.  Measured:
+  // 0.967 with an SD of 0.128 over these 20 draws (a standard error of 0.029); the tolerance
+  // is four of those standard errors.
+  const auto [mean, sd] = mean_and_sd(ratio);
+  std::printf("chi^2 / null mean over 20 draws: %.3f, SD %.3f\n", mean, sd);
+  EXPECT_NEAR(mean, 1.0, 0.115);
 }
 
 // The rig's own packings differ by more than a sensor's noise: offsets of 10 % of the bottom
@@ -281,14 +302,24 @@ TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
 TEST(NullControl, AnotherPackingOfTheRigsSpreadIsNoMismatch)
 {
   int none = 0;
+  std::vector<double> ratio;
   for (std::uint64_t draw = 0; draw < 20; ++draw) {
     Case c(3000 + draw, [](SyntheticRig& rig) {
       rig.packing = 90.0;
       rig.swing_packing = 0.13;
     });
-    none += c.run(recording_with(c.rig, nullptr, 0.0, 4000 + draw)).mechanism == "none";
+    const Diagnosis d = c.run(recording_with(c.rig, nullptr, 0.0, 4000 + draw));
+    none += d.mechanism == "none";
+    ratio.push_back(d.global.chi2 / d.global.null_mean);
   }
   EXPECT_GE(none, 19);
+  // Calibrated with packings too (the seeds' mean errs by their offsets and swings as well,
+  // shared by a pad's cells; it averaged 0.29 when those sat in each cell's own variance).
+  // Measured: 0.927 with an SD of 0.199 over these 20 draws (a standard error of 0.045); the
+  // tolerance is four of those standard errors.
+  const auto [mean, sd] = mean_and_sd(ratio);
+  std::printf("chi^2 / null mean over 20 packings: %.3f, SD %.3f\n", mean, sd);
+  EXPECT_NEAR(mean, 1.0, 0.18);
 }
 
 TEST(BelowDetectionLimit, IsReportedNoneNeverMisattributed)
