@@ -342,6 +342,9 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"unit", named ? nlohmann::json(d.unit) : nlohmann::json(nullptr)},
       {"first_estimate", finite_or_null(d.first_estimate)},
       {"refinements", d.refinements},
+      {"signature_sd", named ? nlohmann::json(d.signature_sd) : nlohmann::json(nullptr)},
+      {"signature_reliability",
+       named ? nlohmann::json(d.signature_reliability) : nlohmann::json(nullptr)},
       {"p_value", d.p_value},
       {"chi2", d.global.chi2},
       {"chi2_null_mean", d.global.null_mean},
@@ -420,6 +423,10 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
                      std::to_string(d.first_estimate) + " " + d.unit + ")"
                : std::string())
        << "\n\n";
+  if (std::isfinite(d.estimate) && d.signature_sd > 0.0)
+    md << "The signature's runs are " << 100.0 * d.signature_reliability
+       << " % signal (the fit corrects for their noise), and their noise spreads the estimate by "
+       << d.signature_sd << " " << d.unit << " (a jackknife over them; in the CI).\n\n";
   md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
      << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "
      << d.heldout_cycles_rmse_after << " Pa; held-out pad " << d.heldout_pad << " "

@@ -46,6 +46,33 @@ DemMechanism::DemMechanism(DemPerturbation perturbation, double reference,
     }
     difference_.push_back(std::move(d));
   }
+  base_seeds_ = base.size();
+  kept_.assign(difference_.size(), true);
+  average();
+}
+
+std::vector<std::size_t> DemMechanism::signature_seeds() const
+{
+  std::vector<std::size_t> out;
+  for (std::size_t s = 0; s < kept_.size(); ++s)
+    if (kept_[s])
+      out.push_back(s);
+  return out;
+}
+
+std::unique_ptr<Mechanism> DemMechanism::without_run(std::size_t seed) const
+{
+  if (seed >= kept_.size() || !kept_[seed] || signature_seeds().size() < 2)
+    throw std::out_of_range(name() + ": the run of seed " + std::to_string(seed) +
+                            " cannot be left out of " + std::to_string(signature_seeds().size()));
+  auto out = std::make_unique<DemMechanism>(*this);
+  out->kept_[seed] = false;
+  out->average();
+  return out;
+}
+
+void DemMechanism::average()
+{
   mean_difference_ = difference_.front();
   for (std::size_t p = 0; p < mean_difference_.size(); ++p) {
     std::vector<double>& m = mean_difference_[p].value;
@@ -54,12 +81,11 @@ DemMechanism::DemMechanism(DemPerturbation perturbation, double reference,
     mean_difference_[p].time.resize(m.size());
     for (std::size_t i = 0; i < m.size(); ++i) {
       double sum = 0.0;
-      for (const PadTraces& d : difference_)
-        sum += d[p].value[i];
-      m[i] = sum / static_cast<double>(difference_.size());
+      for (std::size_t s = 0; s < difference_.size(); ++s)
+        sum += kept_[s] ? difference_[s][p].value[i] : 0.0;
+      m[i] = sum / static_cast<double>(std::count(kept_.begin(), kept_.end(), true));
     }
   }
-  base_seeds_ = base.size();
 }
 
 double DemMechanism::lower() const
@@ -73,7 +99,8 @@ PadTraces DemMechanism::apply(const PadTraces& pads, std::size_t seed, double u)
   if (seed >= base_seeds_)
     throw std::out_of_range(name() + ": seed " + std::to_string(seed) + " of " +
                             std::to_string(base_seeds_));
-  const PadTraces& d = seed < difference_.size() ? difference_[seed] : mean_difference_;
+  const PadTraces& d =
+      seed < difference_.size() && kept_[seed] ? difference_[seed] : mean_difference_;
   PadTraces out = pads;
   const double w = u / p_.step;
   for (std::size_t p = 0; p < out.size(); ++p) {

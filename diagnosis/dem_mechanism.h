@@ -47,11 +47,17 @@ public:
   // p' = p + (u / step) (p_perturbed - p_base) of this seed, sample by sample; a seed without a
   // perturbed run takes the mean difference of those with one.
   PadTraces apply(const PadTraces& pads, std::size_t seed, double u) const override;
+  std::vector<std::size_t> signature_seeds() const override;
+  // The seed then takes the mean difference of the others, as a seed without a run does.
+  std::unique_ptr<Mechanism> without_run(std::size_t seed) const override;
 
 private:
+  void average(); // mean_difference_ over the runs kept
+
   DemPerturbation p_;
   double reference_;
   std::vector<PadTraces> difference_; // p_perturbed - p_base by perturbed seed
+  std::vector<bool> kept_;            // by perturbed seed: not left out
   PadTraces mean_difference_;
   std::size_t base_seeds_ = 0;
 };

@@ -365,6 +365,12 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     out.realignment = moved - std::round(moved);
     fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
     fit = fit_on(fitted_cells, *fitted);
+    widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
+      return fit_on(fitted_cells, m).u;
+    });
+    out.signature_reliability = fit.signature_reliability;
+    out.signature_sd =
+        std::abs(fitted->reported(fit.u + fit.signature_sd) - fitted->reported(fit.u));
     out.parameter = fitted->parameter();
     out.unit = fitted->unit();
     out.estimate = fitted->reported(fit.u);

@@ -97,6 +97,12 @@ struct Diagnosis
   // (NaN without a refinement).
   double first_estimate = 0.0;
   int refinements = 0; // secants through runs at the estimate that replaced the signature
+  // The estimate's spread from the noise of the fitted signature's runs (a jackknife over
+  // them), in the parameter's units; the CI holds it.  0 for an exact operator.
+  double signature_sd = 0.0;
+  // The fitted signature's share of its whitened square that is not its runs' noise (1 for an
+  // exact operator); the fit corrects for the rest.
+  double signature_reliability = 1.0;
   std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
   Besides besides;                                              // when a mechanism is named

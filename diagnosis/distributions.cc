@@ -72,6 +72,18 @@ double f1_survival(double x, double nu)
   return f_survival(x, 1.0, nu);
 }
 
+double t_two_sided_quantile(double p, double nu)
+{
+  double lo = 0.0, hi = 1.0;
+  while (f1_survival(hi * hi, nu) > p)
+    hi *= 2.0;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f1_survival(mid * mid, nu) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double f_survival(double x, double d1, double d2)
 {
   if (x <= 0.0)

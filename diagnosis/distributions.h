@@ -13,4 +13,7 @@ double f1_survival(double x, double nu);
 // P(F(d1, d2) > x) = I_{d2/(d2+d1 x)}(d2/2, d1/2).
 double f_survival(double x, double d1, double d2);
 
+// The x with P(|t_nu| > x) = p, 0 < p < 1.
+double t_two_sided_quantile(double p, double nu);
+
 } // namespace beltsim::diagnosis

@@ -21,6 +21,11 @@ MechanismKind mechanism_kind(std::string_view name)
                               ")");
 }
 
+std::unique_ptr<Mechanism> Mechanism::without_run(std::size_t /*seed*/) const
+{
+  throw std::logic_error(name() + ": its signature has no runs to leave out");
+}
+
 bool needs_simulation(MechanismKind kind)
 {
   switch (kind) {

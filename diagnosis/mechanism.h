@@ -65,6 +65,10 @@ public:
   virtual double upper() const = 0;
   // Seed `seed`'s traces had the effect been of size u.
   virtual PadTraces apply(const PadTraces& pads, std::size_t seed, double u) const = 0;
+  // A signature from perturbed runs carries their noise, which chi^2(u) does not see: the seeds
+  // whose runs it has (none for an exact operator), and the mechanism without seed k's run.
+  virtual std::vector<std::size_t> signature_seeds() const { return {}; }
+  virtual std::unique_ptr<Mechanism> without_run(std::size_t seed) const;
 };
 
 } // namespace beltsim::diagnosis

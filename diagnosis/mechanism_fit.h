@@ -10,6 +10,7 @@
 #include "diagnosis/simulation_model.h"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace beltsim::diagnosis {
@@ -33,8 +34,10 @@ struct MechanismFit
   double u = 0.0;   // estimate
   double low = 0.0; // 95 % confidence interval of u
   double high = 0.0;
-  double chi2 = 0.0;   // at the estimate
-  std::size_t dof = 0; // cells - nuisance parameters - 1
+  double chi2 = 0.0;                  // at the estimate
+  std::size_t dof = 0;                // cells - nuisance parameters - 1
+  double signature_sd = 0.0;          // of u, from the noise of the signature's runs
+  double signature_reliability = 1.0; // the signature's share of its own whitened square
 };
 
 // Starts from the Gauss-Newton step of the score test, then minimises chi^2(u) with the exact
@@ -45,5 +48,12 @@ struct MechanismFit
 MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
                            const std::vector<std::size_t>& index,
                            const std::vector<double>& recording, const ProjectedFrame& frame);
+
+// A signature from perturbed runs (Mechanism::signature_runs() of at least 2) carries their
+// noise, which chi^2(u) does not see.  Its share of the estimate's spread is the jackknife over
+// the runs (`refit` gives the estimate with a mechanism), and each end of the interval moves out
+// by its Student t (runs - 1) 95 % quantile, in quadrature with chi^2's half-width.
+void widen_for_signature_noise(MechanismFit& fit, const Mechanism& m,
+                               const std::function<double(const Mechanism&)>& refit);
 
 } // namespace beltsim::diagnosis

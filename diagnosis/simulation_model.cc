@@ -16,4 +16,9 @@ CellEstimate SimulationModel::cells(const Mechanism* mechanism, double u) const
   return simulation_estimate(per_seed);
 }
 
+std::vector<double> SimulationModel::seed_cells(std::size_t k) const
+{
+  return simulation_estimate({cycle_cells(seeds_.at(k), clock_, bins_)}).mean;
+}
+
 } // namespace beltsim::diagnosis

@@ -18,6 +18,8 @@ public:
   // The cells of the seeds with `mechanism` at u applied (nullptr: as simulated).
   CellEstimate cells(const Mechanism* mechanism, double u) const;
   const CellEstimate& base() const { return base_; }
+  // The cells of seed k alone, as simulated.
+  std::vector<double> seed_cells(std::size_t k) const;
   const std::vector<PadTraces>& seeds() const { return seeds_; }
   const analysis::CycleClock& clock() const { return clock_; }
 

@@ -82,12 +82,13 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                    "The first seeds whose packings each DEM mechanism reruns with its parameter "
                    "changed (at most diagnosis/seeds): the difference of one bed with itself "
                    "needs fewer packings than the spread does.");
-  prm.declare_entry("signature packing", "kept", dealii::Patterns::Selection("kept|poured"),
-                    "Where a DEM mechanism's perturbed runs start: kept, from the base runs' "
-                    "filled rigs (the material's effect on a given bed; the packing cancels); "
-                    "poured, filling again from the same seed (the effect includes how the "
-                    "changed material packs, and so does another packing's spread). size_spread "
-                    "always pours.");
+  prm.declare_entry("signature packing", "poured", dealii::Patterns::Selection("kept|poured"),
+                    "Where a DEM mechanism's perturbed runs start: poured, filling again from "
+                    "the same seed (the effect a recording shows: the changed material also "
+                    "packs otherwise; the runs carry another packing's spread, which the CI "
+                    "holds); kept, from the base runs' filled rigs (the material's effect on a "
+                    "given bed, less noisy, but blind to how it packs). size_spread always "
+                    "pours.");
   declare_quantity(prm, "refinements", "2", Integer(0, 5), "-",
                    "At most so many refits of a named DEM mechanism or rig_compliance to the "
                    "secant through runs at its estimate (each costs a run per signature seed).");

@@ -18,7 +18,7 @@ struct DiagnosisParameters
   std::vector<recordings::PadRecording> recordings; ///< read, in SI, one per pad
   int seeds = 6;                  ///< packings of the case: the mean and the packing spread
   int signature_seeds = 3;        ///< the first seeds, rerun perturbed for each DEM mechanism
-  bool poured_signatures = false; ///< `signature packing = poured`: perturbed runs fill again
+  bool poured_signatures = true; ///< `signature packing = poured`: perturbed runs fill again
   std::vector<diagnosis::MechanismKind> mechanisms;
   int simulated_cycles = 0;        ///< 0: as many as the longest recording holds
   std::filesystem::path run_cache; ///< empty: none (RigRunCache)

@@ -1,6 +1,6 @@
 // `beltsim diagnose` on MPI ranks: each simulation runs whole on one rank (app/rig_run_batch.h),
-// so the diagnosis on 1, 2 and 3 ranks is the serial one, value for value.  On 2 ranks the
-// perturbed runs of a DEM mechanism start from packings that the other rank filled.
+// so the diagnosis on 1, 2 and 3 ranks is the serial one, value for value.  With kept packings,
+// on 2 ranks the perturbed runs of a DEM mechanism start from packings the other rank filled.
 #include "tests/app/runs_on_ranks.h"
 #include "tests/app/tiny_diagnosis.h"
 
@@ -15,6 +15,7 @@ TEST(DiagnoseOnRanks, GivesTheSerialDiagnosisOnOneTwoAndThreeRanks)
 {
   const RunsOnRanks runs(mpiexec + " ",
                          "diagnose " + tiny_rig + tiny_diagnosis +
+                             "--set \"diagnosis/signature packing=kept\" " +
                              tiny_recordings("diagnose_ranks_synth"),
                          "diagnose_ranks");
   const nlohmann::json& serial = runs.summary(0);

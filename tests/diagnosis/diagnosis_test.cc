@@ -7,6 +7,7 @@
 
 #include "diagnosis/dem_mechanism.h"
 #include "diagnosis/diagnosis.h"
+#include "diagnosis/distributions.h"
 #include "diagnosis/trace_mechanisms.h"
 #include "tests/diagnosis/synthetic_rig.h"
 
@@ -133,41 +134,51 @@ TEST_P(Concealed, IsNamedTopOneWithACiCoveringTheTruth)
 INSTANTIATE_TEST_SUITE_P(TraceMechanisms, Concealed, ::testing::ValuesIn(trace_kinds),
                          [](const auto& info) { return std::string(mechanism_name(info.param)); });
 
-// A DEM mechanism: its perturbed runs are the base runs' packings and noise (common random
-// numbers) with a change of the cycle's shape that rolling resistance +0.1 makes, here a second
-// harmonic of 30 Pa.  Concealed at a 12.5 % rise of the RMSE, it is named with a CI covering the
-// truth.
-TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
+// What rolling resistance +0.1 does to the cycle in the DEM tests below: a second harmonic of
+// 30 Pa, times w.
+PadTraces with_shape_change(PadTraces traces, const analysis::CycleClock& clock, double w)
 {
-  const Case c(909);
-  const auto shape = [](std::size_t p, double phi) {
-    return 30.0 * std::sin(4.0 * std::numbers::pi * phi + static_cast<double>(p));
-  };
-  const auto perturb = [&](PadTraces traces, const analysis::CycleClock& clock, double w) {
-    for (std::size_t p = 0; p < traces.size(); ++p)
-      for (std::size_t i = 0; i < traces[p].time.size(); ++i)
-        traces[p].value[i] += w * shape(p, clock.phase(traces[p].time[i]));
-    return traces;
-  };
-  std::vector<PadTraces> perturbed;
-  for (const PadTraces& seed : c.sim)
-    perturbed.push_back(perturb(seed, c.rig.simulation_clock(), 1.0));
-  const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
-                             perturbed);
-  // The truth: the same change, at w steps, in the rig's own clock; w conceals it at 12.5 %.
-  const auto recording = [&](double w) {
-    std::mt19937_64 rng(1010);
-    return c.rig.recording(
-        rng, [&](PadTraces p) { return perturb(std::move(p), c.rig.recording_clock(), w); });
-  };
-  const double r0 = c.rig.rmse(recording(0.0));
+  for (std::size_t p = 0; p < traces.size(); ++p)
+    for (std::size_t i = 0; i < traces[p].time.size(); ++i)
+      traces[p].value[i] += w * 30.0 *
+                            std::sin(4.0 * std::numbers::pi * clock.phase(traces[p].time[i]) +
+                                     static_cast<double>(p));
+  return traces;
+}
+
+// The recording of noise seed 1010 with the shape change at w steps, in the rig's own clock.
+PadTraces shape_changed_recording(const SyntheticRig& rig, double w)
+{
+  std::mt19937_64 rng(1010);
+  return rig.recording(
+      rng, [&](PadTraces p) { return with_shape_change(std::move(p), rig.recording_clock(), w); });
+}
+
+// The steps w at which the shape change raises the recording's RMSE by 12.5 %.
+double concealed_steps(const SyntheticRig& rig)
+{
+  const double r0 = rig.rmse(shape_changed_recording(rig, 0.0));
   double lo = 0.0, hi = 3.0;
   for (int k = 0; k < 40; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (c.rig.rmse(recording(mid)) / r0 - 1.0 < concealed_rise ? lo : hi) = mid;
+    (rig.rmse(shape_changed_recording(rig, mid)) / r0 - 1.0 < concealed_rise ? lo : hi) = mid;
   }
-  const double w = 0.5 * (lo + hi), truth = 0.3 + w * 0.1;
-  const Diagnosis d = c.run(recording(w), {&rolling});
+  return 0.5 * (lo + hi);
+}
+
+// A DEM mechanism: its perturbed runs are the base runs' packings and noise (kept packings,
+// common random numbers) with the shape change.  Concealed at a 12.5 % rise of the RMSE, it is
+// named with a CI covering the truth.
+TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
+{
+  const Case c(909);
+  std::vector<PadTraces> perturbed;
+  for (const PadTraces& seed : c.sim)
+    perturbed.push_back(with_shape_change(seed, c.rig.simulation_clock(), 1.0));
+  const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
+                             perturbed);
+  const double w = concealed_steps(c.rig), truth = 0.3 + w * 0.1;
+  const Diagnosis d = c.run(shape_changed_recording(c.rig, w), {&rolling});
   SCOPED_TRACE(d.sentence);
   ASSERT_FALSE(d.ranking.empty());
   EXPECT_EQ(d.ranking.front().mechanism, "rolling_resistance");
@@ -175,6 +186,53 @@ TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
   EXPECT_EQ(d.parameter, "material/rolling friction");
   EXPECT_LE(d.ci_low, truth);
   EXPECT_GE(d.ci_high, truth);
+}
+
+// Poured perturbed runs (the default): each fills again, so it is another packing, with its own
+// offsets, swing scales and DEM noise, besides the shape change (here 42 Pa per step).  Its
+// signature carries that noise: uncorrected, the noise attenuates the estimate towards today's
+// model (errors in variables) and the CI of chi^2(u) ignores it.  The fit corrects for the
+// noise's variance and its covariance with the residual, and the jackknife over the runs widens
+// the CI.  The rig's packings spread as the 10 mm rig's do (offsets of 90 Pa, swing scales of
+// 13 %); the effect is concealed at 12.5 %.
+TEST(PouredDemMechanism, IsSizedWithoutAttenuationAndItsCiHoldsTheRunsNoise)
+{
+  constexpr int draws = 10, signature_seeds = 3;
+  int named = 0, covered = 0;
+  double error = 0.0, one_step_error = 0.0;
+  for (std::uint64_t draw = 0; draw < draws; ++draw) {
+    const Case c(5000 + draw, [](SyntheticRig& rig) {
+      rig.packing = 90.0;
+      rig.swing_packing = 0.13;
+    });
+    std::mt19937_64 rng(6000 + draw);
+    std::vector<PadTraces> perturbed;
+    for (const PadTraces& poured : c.rig.simulation(rng, signature_seeds))
+      perturbed.push_back(with_shape_change(poured, c.rig.simulation_clock(), 1.4));
+    const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
+                               perturbed);
+    const double w = concealed_steps(c.rig), truth = 0.3 + w / 1.4 * 0.1;
+    const Diagnosis d = c.run(shape_changed_recording(c.rig, w), {&rolling});
+    const double one_step = d.ranking.front().estimate; // uncorrected, at the library's step
+    std::printf("draw %d: %s %.4f (CI %.4f-%.4f, signature SD %.4f, reliability %.2f), one "
+                "step %.4f, truth %.4f\n",
+                static_cast<int>(draw), d.mechanism.c_str(), d.estimate, d.ci_low, d.ci_high,
+                d.signature_sd, d.signature_reliability, one_step, truth);
+    if (d.mechanism != "rolling_resistance")
+      continue;
+    ++named;
+    covered += d.ci_low <= truth && truth <= d.ci_high;
+    error += (d.estimate - truth) / draws;
+    one_step_error += (one_step - truth) / draws;
+  }
+  std::printf("named %d of %d, CI covers the truth in %d; mean error %.4f, one step's %.4f\n",
+              named, draws, covered, error, one_step_error);
+  EXPECT_EQ(named, draws);
+  EXPECT_EQ(covered, named);
+  // Measured: mean error +0.0022, the estimates' SD 0.011 over these draws (a standard error
+  // of 0.0035); the tolerance is three of those.  The one-step estimate, uncorrected, is
+  // attenuated by -0.0165, below the truth in all 10.
+  EXPECT_NEAR(error, 0.0, 0.0105);
 }
 
 // A DEM mechanism whose response is not linear: the change of the cycle's shape grows as
@@ -186,26 +244,19 @@ TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
 {
   const Case c(909);
   const auto effect = [](double w) { return w + 0.25 * w * w; };
-  const auto perturb = [&](PadTraces traces, const analysis::CycleClock& clock, double w) {
-    for (std::size_t p = 0; p < traces.size(); ++p)
-      for (std::size_t i = 0; i < traces[p].time.size(); ++i)
-        traces[p].value[i] += effect(w) * 30.0 *
-                              std::sin(4.0 * std::numbers::pi * clock.phase(traces[p].time[i]) +
-                                       static_cast<double>(p));
-    return traces;
-  };
   const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
   const auto runs_at = [&](double w) {
     std::vector<PadTraces> out;
     for (const PadTraces& seed : c.sim)
-      out.push_back(perturb(seed, c.rig.simulation_clock(), w));
+      out.push_back(with_shape_change(seed, c.rig.simulation_clock(), effect(w)));
     return out;
   };
   const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
   const double w_truth = 2.0, truth = 0.3 + w_truth * step.step;
   std::mt19937_64 rng(1010);
-  const PadTraces recording = c.rig.recording(
-      rng, [&](PadTraces p) { return perturb(std::move(p), c.rig.recording_clock(), w_truth); });
+  const PadTraces recording = c.rig.recording(rng, [&](PadTraces p) {
+    return with_shape_change(std::move(p), c.rig.recording_clock(), effect(w_truth));
+  });
 
   DiagnosisInput in{c.rig.pads, recording, c.sim, c.rig.simulation_clock(), {&rolling}, {}};
   int refinements = 0;

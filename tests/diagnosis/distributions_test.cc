@@ -35,5 +35,19 @@ TEST(F1Survival, IsTheTwoSidedTailOfStudentsT)
   EXPECT_NEAR(f_survival(1.7, 2.0, 9.0), std::pow(1.0 + 2.0 * 1.7 / 9.0, -4.5), 1e-12);
 }
 
+TEST(TQuantile, MatchesTablesAndClosedForms)
+{
+  // Two-sided 5 %: t_0.975 is 12.706 with 1 degree of freedom (tan(0.475 pi), the Cauchy's),
+  // 4.303 with 2 and 2.571 with 5 (A&S Table 26.10), 1.960 for the normal.
+  EXPECT_NEAR(t_two_sided_quantile(0.05, 1.0), std::tan(0.475 * M_PI), 1e-9);
+  EXPECT_NEAR(t_two_sided_quantile(0.05, 2.0), 4.303, 5e-4);
+  EXPECT_NEAR(t_two_sided_quantile(0.05, 5.0), 2.571, 5e-4);
+  EXPECT_NEAR(t_two_sided_quantile(0.05, 1e6), 1.960, 5e-4);
+  // nu = 2 has the closed form P(|t| > x) = 1 - x / sqrt(2 + x^2): x = (1 - p) sqrt(2 / (p (2 -
+  // p))).
+  for (double p : {0.01, 0.3})
+    EXPECT_NEAR(t_two_sided_quantile(p, 2.0), (1.0 - p) * std::sqrt(2.0 / (p * (2.0 - p))), 1e-9);
+}
+
 } // namespace
 } // namespace beltsim::diagnosis
