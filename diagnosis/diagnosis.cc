@@ -364,6 +364,14 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     out.recording_clock.t_start -= std::round(moved) / out.recording_clock.frequency;
     out.realignment = moved - std::round(moved);
     fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
+    // The split into training and held-out cycles is the first alignment's: a realignment that
+    // loses one of its cycles at the recording's ends is not taken.
+    if (!std::includes(fitted_cells.cycle.begin(), fitted_cells.cycle.end(), cycles.begin(),
+                       cycles.end())) {
+      out.recording_clock = first;
+      out.realignment = 0.0;
+      fitted_cells = rec_cells;
+    }
     fit = fit_on(fitted_cells, *fitted);
     widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
       return fit_on(fitted_cells, m).u;

@@ -1,6 +1,7 @@
 // `diagnosis/run cache`: a second diagnosis of the same case reuses every run and gives the same
 // diagnosis; another case reuses none; a damaged cache file is simulated again; an interrupted
-// diagnosis continues from the runs it stored; a cache path that is a file is bad input.
+// diagnosis continues from the runs it stored; a cache path that is a file is bad input; kept
+// and poured perturbed runs are different runs.
 // Serially and on 2 ranks, where each rank stores its own runs.
 #include "tests/app/tiny_diagnosis.h"
 
@@ -59,6 +60,12 @@ TEST(RunCache, ReusesTheRunsOfTheSameCaseAndOnlyThose)
   EXPECT_EQ(
       diagnose(recordings, cache, "--set \"material/particle friction=0.45\" ")["reused_runs"], 0);
   EXPECT_EQ(diagnose(recordings, cache, "--set threads=2 ")["reused_runs"], 0);
+  // Kept packings make other perturbed runs than poured ones (the default): the base runs alone
+  // are shared.
+  const nlohmann::json kept =
+      diagnose(recordings, cache, "--set \"diagnosis/signature packing=kept\" ");
+  EXPECT_EQ(kept["reused_runs"], 3);
+  EXPECT_EQ(kept["simulations"], 2);
 
   // A damaged file is simulated again and replaced.
   for (const fs::path& f : files)

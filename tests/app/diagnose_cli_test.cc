@@ -37,6 +37,11 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
                    "unknown mechanism 'gain'");
   expect_bad_input(d + "--set diagnosis/seeds=2 --recording \"left bottom=" + sample + "\"",
                    "diagnosis/seeds");
+  expect_bad_input(d + "--set \"diagnosis/signature packing=refilled\" --recording \"left bottom=" +
+                       sample + "\"",
+                   "diagnosis/signature packing");
+  expect_bad_input(d + "--set diagnosis/refinements=9 --recording \"left bottom=" + sample + "\"",
+                   "diagnosis/refinements");
   expect_bad_input("rig " + rig_case + "--recording \"left bottom=" + sample + "\"",
                    "--recording is an option of beltsim diagnose");
   expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");
