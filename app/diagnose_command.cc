@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -112,11 +113,31 @@ nlohmann::json DiagnoseCommand::run(const RunContext& context)
   rank_ = context.rank;
   ranks_ = context.ranks;
   batch_ = RigRunBatch(rank_, ranks_);
-  cache_ = RigRunCache(diagnosis_.run_cache, case_text_, case_.dem.apply_threads());
-  simulate();
-  // Every rank holds every run and so reaches the same diagnosis (and the same refinement runs,
-  // which it shares); rank 0 reports it.
-  const diagnosis::Diagnosis d = analyse();
+  // Without a cache of its own a diagnosis keeps its runs in its output folder: interrupted, the
+  // same command again continues from them.
+  const std::filesystem::path cache_dir =
+      diagnosis_.run_cache.empty() ? context.output_dir / "runs" : diagnosis_.run_cache;
+  cache_ = RigRunCache(cache_dir, case_text_, case_.dem.apply_threads());
+  diagnosis::Diagnosis d;
+  try {
+    simulate();
+    // Every rank holds every run and so reaches the same diagnosis (and the same refinement
+    // runs, which it shares); rank 0 reports it.
+    d = analyse();
+  } catch (const dem::Interrupted&) {
+    const nlohmann::json stopped = {{"interrupted", true},
+                                    {"simulations", simulations_},
+                                    {"reused_runs", reused_},
+                                    {"run_cache", cache_dir.string()},
+                                    {"wall_s", now() - start_}};
+    if (rank_ == 0) {
+      std::cerr << "diagnose: interrupted after " << simulations_ << " simulations; they are in "
+                << cache_dir.string() << ", and the same command with --set \"diagnosis/run "
+                << "cache=" << cache_dir.string() << "\" continues from them\n";
+      output::write_file_atomically(context.output_dir / "summary.json", stopped.dump(2) + "\n");
+    }
+    return stopped;
+  }
   const nlohmann::json summary = summarise(d);
   if (rank_ == 0) {
     report(d);

@@ -25,8 +25,10 @@ double crossing(G g, double a, double b, double level)
 }
 
 // The noise of a signature from perturbed runs, whitened and projected, per unit u: the
-// variance of the mean signature, from the runs' spread about it, and its covariance with the
-// residual, which it has through the base runs that it and the simulated mean share.
+// variance of the mean signature, from the runs' spread about it (held below half the
+// signature's square, so that a correction by it keeps half of the signature), and its
+// covariance with the residual, which it has through the base runs that it and the simulated
+// mean share.
 struct SignatureNoise
 {
   double variance = 0.0;
@@ -62,6 +64,7 @@ SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
     // A run's difference holds minus its base run, the residual minus 1/m of it.
     out.covariance -= (run[i] - signature).dot(base[i] - base_mean) / (n - 1.0) / m_seeds;
   }
+  out.variance = std::min(out.variance, 0.5 * signature.squaredNorm());
   return out;
 }
 
@@ -90,7 +93,14 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame)
 {
-  const auto norm = [&](double u) { return projected_change(m, model, index, frame, u).norm(); };
+  // What of a signature from perturbed runs is their noise shows no change of the parameter.
+  const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
+  const double z2 = signature.squaredNorm();
+  const double noise = signature_noise(m, model, index, frame, signature).variance;
+  const double signal = z2 > 0.0 ? std::sqrt((z2 - noise) / z2) : 1.0;
+  const auto norm = [&](double u) {
+    return signal * projected_change(m, model, index, frame, u).norm();
+  };
   double best = std::numeric_limits<double>::infinity();
   for (double bound : {m.upper(), m.lower()}) {
     if (bound == 0.0)
@@ -128,11 +138,10 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
   // Errors in variables: with a signature z + e whose noise e has variance v and covariance c
   // with the residual, E|r - u (z + e)|^2 = |r - u z|^2 + u^2 v - 2 u c.  The corrected chi^2
-  // takes both out (else the estimate is attenuated towards 0); its curvature stays at half the
-  // signature's at least.
+  // takes both out (else the estimate is attenuated towards 0).
   const SignatureNoise noise = signature_noise(m, model, index, frame, signature);
   const double z2 = signature.squaredNorm();
-  const double v = std::min(noise.variance, 0.5 * z2);
+  const double v = noise.variance;
   const auto corrected = [&](double u) { return chi2(u) + 2.0 * u * noise.covariance - u * u * v; };
   const Score s = score_test(base_residual, signature);
   const double information = s.information * (z2 > 0.0 ? (z2 - v) / z2 : 1.0);

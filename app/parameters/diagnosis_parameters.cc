@@ -111,7 +111,7 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                     "Folder that keeps every simulation of the diagnosis by what defines it (the "
                     "case, the run's change, the threads, the binary), so that a diagnosis of "
                     "another recording of the same case, or an interrupted one started again, "
-                    "reuses them; empty: none.");
+                    "reuses them; empty: runs/ in the output folder.");
   prm.declare_entry("held out pad", "", dealii::Patterns::Anything(),
                     "Recorded pad left out of the fit for validation; empty: the last one.");
   prm.leave_subsection();

@@ -76,18 +76,24 @@ TEST(RunCache, ReusesTheRunsOfTheSameCaseAndOnlyThose)
   EXPECT_EQ(diagnose(recordings, cache)["reused_runs"], 5);
 }
 
-// Ctrl-C once the first run is stored: the diagnosis stops (exit 130), and started again with
-// the same cache it reads what was done and gives the diagnosis of an uninterrupted run.
+// Ctrl-C once the first run is stored: the diagnosis stops (exit 130) with a summary that says
+// where its runs are (its output folder's runs/ by default), and started again with that cache
+// it reads what was done and gives the diagnosis of an uninterrupted run.
 TEST(RunCache, AnInterruptedDiagnosisContinuesFromItsRuns)
 {
   const std::string recordings = tiny_recordings("run_cache_interrupt_synth");
   const std::string dir = fresh_directory("run_cache_interrupt");
+  const std::string runs = dir + "/out/runs";
   const ProcessResult stopped = run_beltsim(
-      "diagnose " + tiny_rig + tiny_diagnosis + recordings + "--set \"diagnosis/run cache=" + dir +
-          "/runs\" --json",
-      "bash " BELTSIM_SOURCE_DIR "/tests/app/interrupt_when_files.sh " + dir + "/runs 1");
+      "diagnose " + tiny_rig + tiny_diagnosis + recordings + "--json --output " + dir + "/out",
+      "bash " BELTSIM_SOURCE_DIR "/tests/app/interrupt_when_files.sh " + runs + " 1");
   EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
-  const nlohmann::json resumed = diagnose(recordings, dir + "/runs");
+  // Without a cache of its own it kept its runs in its output folder, and says so.
+  const nlohmann::json summary = stopped.summary();
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_EQ(summary["run_cache"], runs);
+  EXPECT_GE(summary["simulations"].get<int>(), 1);
+  const nlohmann::json resumed = diagnose(recordings, runs);
   EXPECT_GE(resumed["reused_runs"].get<int>(), 1);
   EXPECT_EQ(resumed["reused_runs"].get<int>() + resumed["simulations"].get<int>(), 5);
   expect_same_diagnosis(diagnose(recordings, fresh_directory("run_cache_uninterrupted")), resumed);
