@@ -71,10 +71,12 @@ double squares(const std::vector<double>& a, const std::vector<double>& b, std::
 // The p-value of a score test whose recording part of the variance comes from the cycles
 // themselves: the projection e'W(y_c - y_mean) of each cycle's deviation carries every
 // correlation between the cells of a cycle (AR noise across bins, gain jitter across pads),
-// which the whitening's diagonal recording variance leaves out.  The statistic e'r is then
+// which the whitening's diagonal recording variance leaves out.  The statistic e'r, less the
+// `bias` a signature from perturbed runs has (e'r's expectation without a mismatch), is then
 // t-distributed with cycles - 1 degrees of freedom.
 double robust_score_p(const ProjectedFrame& frame, const Eigen::VectorXd& residual,
-                      const Eigen::VectorXd& e, const CycleCells& cycles, const CellEstimate& rec)
+                      const Eigen::VectorXd& e, const CycleCells& cycles, const CellEstimate& rec,
+                      double bias = 0.0)
 {
   const Eigen::VectorXd w = frame.weights(e);
   const std::size_t n_phase = static_cast<std::size_t>(cycles.pads) * cycles.bins;
@@ -92,7 +94,7 @@ double robust_score_p(const ProjectedFrame& frame, const Eigen::VectorXd& residu
       s += w(k) * (row[k] - rec.mean[k]);
     empirical += s * s / (n * (n - 1.0));
   }
-  const double t = e.dot(residual);
+  const double t = e.dot(residual) - bias;
   const double variance = std::max(1e-12, 1.0 - model + empirical);
   return f1_survival(t * t / variance, n - 1.0);
 }
@@ -230,9 +232,22 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, base.mean));
   std::vector<Eigen::VectorXd> signatures;
   std::vector<Score> scores;
+  std::vector<double> reliability, bias;
   for (const Mechanism* m : input.mechanisms) {
-    signatures.push_back(projected_change(*m, model, all, frame, m->step()) / m->step());
-    scores.push_back(score_test(residual, signatures.back()));
+    const Eigen::VectorXd& z =
+        signatures.emplace_back(projected_change(*m, model, all, frame, m->step()) / m->step());
+    const SignatureNoise noise = signature_noise(*m, model, all, frame, z);
+    const double z2 = z.squaredNorm();
+    reliability.push_back(z2 > 0.0 ? std::clamp(1.0 - noise.variance / z2, 0.0, 1.0) : 1.0);
+    // Perturbed runs share base runs with the simulated mean: their signature's noise has the
+    // covariance c with the residual, a bias of z'r that the score takes out (as the fit does).
+    Score& s = scores.emplace_back(score_test(residual, z));
+    bias.push_back(z2 > 0.0 ? noise.covariance / std::sqrt(z2) : 0.0);
+    if (noise.covariance != 0.0 && z2 > 0.0) {
+      const double t = z.dot(residual) - noise.covariance;
+      s.lm = t * t / z2;
+      s.step = t / (z2 - std::min(noise.variance, 0.5 * z2));
+    }
     // One-sided where the parameter is: a noise floor, hysteresis, creep or saturation the
     // residual asks to be negative explains nothing.
     const double step = scores.back().step;
@@ -251,7 +266,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   }
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const double cos = signature_cosine(signatures[order[i]], signatures[order[j]]);
+      // The noise of perturbed runs lowers a cosine by the square root of each reliability
+      // (Spearman's attenuation): the directions compared are the signals', as far as the
+      // fit's floor of half a signature goes.
+      const double cos = std::clamp(signature_cosine(signatures[order[i]], signatures[order[j]]) /
+                                        std::sqrt(std::max(reliability[order[i]], 0.5) *
+                                                  std::max(reliability[order[j]], 0.5)),
+                                    -1.0, 1.0);
       if (std::abs(cos) > settings.inseparable_cosine)
         out.inseparable.push_back(
             {out.ranking[i].mechanism, out.ranking[j].mechanism, cos,
@@ -265,8 +286,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   double p_score = 1.0;
   for (std::size_t k = 0; k < signatures.size(); ++k)
     if (scores[k].lm > 0.0)
-      p_score = std::min(
-          p_score, robust_score_p(frame, residual, signatures[k].normalized(), rec_cells, rec));
+      p_score = std::min(p_score, robust_score_p(frame, residual, signatures[k].normalized(),
+                                                 rec_cells, rec, bias[k]));
   const double tests = 2.0;
   out.p_value = std::min(
       1.0, tests * std::min(out.global.p_value, p_score * std::max<std::size_t>(1, scores.size())));
@@ -316,7 +337,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       train_pads.push_back(p);
   out.heldout_pad = n_pads > 1 ? input.pads[held_pad] : "";
 
-  std::unique_ptr<Mechanism> refined; // outlives the cells it makes
+  std::vector<std::unique_ptr<Mechanism>> refinements; // outlive the cells they make
   out.first_estimate = nan;
   CycleCells fitted_cells = rec_cells; // the recording as the fitted simulation aligns it
   const CellEstimate sim_after = chosen ? [&] {
@@ -343,10 +364,10 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));
       if (!next)
         break;
-      if (!refined)
+      if (pass == 0)
         out.first_estimate = chosen->reported(fit.u);
-      refined = std::move(next);
-      fitted = refined.get();
+      refinements.push_back(std::move(next));
+      fitted = refinements.back().get();
       fit = fit_on(rec_cells, *fitted);
       ++out.refinements;
     }
@@ -458,10 +479,11 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   } else {
     std::snprintf(buffer, sizeof buffer,
                   "Mismatch at %s: %s, %s = %.4g %s (95 %% CI %.4g to %.4g); the held-out RMSE "
-                  "falls from %.1f to %.1f Pa (%.0f %%).",
+                  "%s from %.1f to %.1f Pa (%+.0f %%).",
                   format_windows(out.located).c_str(), out.mechanism.c_str(), out.parameter.c_str(),
-                  out.estimate, out.unit.c_str(), out.ci_low, out.ci_high, out.heldout_rmse_before,
-                  out.heldout_rmse_after,
+                  out.estimate, out.unit.c_str(), out.ci_low, out.ci_high,
+                  out.heldout_rmse_after < out.heldout_rmse_before ? "falls" : "rises",
+                  out.heldout_rmse_before, out.heldout_rmse_after,
                   100.0 * (out.heldout_rmse_after / out.heldout_rmse_before - 1.0));
   }
   out.sentence = buffer;

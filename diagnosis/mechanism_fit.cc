@@ -24,16 +24,7 @@ double crossing(G g, double a, double b, double level)
   return 0.5 * (a + b);
 }
 
-// The noise of a signature from perturbed runs, whitened and projected, per unit u: the
-// variance of the mean signature, from the runs' spread about it (held below half the
-// signature's square, so that a correction by it keeps half of the signature), and its
-// covariance with the residual, which it has through the base runs that it and the simulated
-// mean share.
-struct SignatureNoise
-{
-  double variance = 0.0;
-  double covariance = 0.0;
-};
+} // namespace
 
 SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
                                const std::vector<std::size_t>& index, const ProjectedFrame& frame,
@@ -64,11 +55,8 @@ SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
     // A run's difference holds minus its base run, the residual minus 1/m of it.
     out.covariance -= (run[i] - signature).dot(base[i] - base_mean) / (n - 1.0) / m_seeds;
   }
-  out.variance = std::min(out.variance, 0.5 * signature.squaredNorm());
   return out;
 }
-
-} // namespace
 
 std::vector<double> pick(const std::vector<double>& v, const std::vector<std::size_t>& index)
 {
@@ -90,14 +78,26 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
   return frame.reduce(d);
 }
 
+double signature_reliability(const Mechanism& m, const SimulationModel& model,
+                             const std::vector<std::size_t>& index, const ProjectedFrame& frame)
+{
+  if (m.signature_seeds().size() < 2)
+    return 1.0;
+  const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
+  const double z2 = signature.squaredNorm();
+  if (z2 == 0.0)
+    return 0.0;
+  return std::clamp(1.0 - signature_noise(m, model, index, frame, signature).variance / z2, 0.0,
+                    1.0);
+}
+
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame)
 {
   // What of a signature from perturbed runs is their noise shows no change of the parameter.
-  const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
-  const double z2 = signature.squaredNorm();
-  const double noise = signature_noise(m, model, index, frame, signature).variance;
-  const double signal = z2 > 0.0 ? std::sqrt((z2 - noise) / z2) : 1.0;
+  const double signal = std::sqrt(signature_reliability(m, model, index, frame));
+  if (signal == 0.0)
+    return std::numeric_limits<double>::infinity();
   const auto norm = [&](double u) {
     return signal * projected_change(m, model, index, frame, u).norm();
   };
@@ -138,10 +138,11 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
   // Errors in variables: with a signature z + e whose noise e has variance v and covariance c
   // with the residual, E|r - u (z + e)|^2 = |r - u z|^2 + u^2 v - 2 u c.  The corrected chi^2
-  // takes both out (else the estimate is attenuated towards 0).
+  // takes both out (else the estimate is attenuated towards 0); it keeps half the signature's
+  // curvature at least.
   const SignatureNoise noise = signature_noise(m, model, index, frame, signature);
   const double z2 = signature.squaredNorm();
-  const double v = noise.variance;
+  const double v = std::min(noise.variance, 0.5 * z2);
   const auto corrected = [&](double u) { return chi2(u) + 2.0 * u * noise.covariance - u * u * v; };
   const Score s = score_test(base_residual, signature);
   const double information = s.information * (z2 > 0.0 ? (z2 - v) / z2 : 1.0);

@@ -24,8 +24,27 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
                                  const std::vector<std::size_t>& index, const ProjectedFrame& frame,
                                  double u);
 
+// The noise of a signature from perturbed runs, whitened and projected like `signature` (its
+// change per unit u), per unit u: the variance of the mean signature, from the runs' spread
+// about it, and its covariance with the residual, which it has through the base runs that it
+// and the simulated mean share.  Zero for an exact operator.
+struct SignatureNoise
+{
+  double variance = 0.0;
+  double covariance = 0.0;
+};
+SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
+                               const std::vector<std::size_t>& index, const ProjectedFrame& frame,
+                               const Eigen::VectorXd& signature);
+
+// The share of a signature's whitened, projected square that is not the noise of its perturbed
+// runs (1 for an exact operator), from their spread about their mean; 0 to 1.
+double signature_reliability(const Mechanism& m, const SimulationModel& model,
+                             const std::vector<std::size_t>& index, const ProjectedFrame& frame);
+
 // The smallest change of u whose projected change has norm 3, i.e. that the score test would
-// show at z = 3, in the directions the mechanism's range allows; +inf if none within it.
+// show at z = 3, in the directions the mechanism's range allows, counting only the signal of a
+// signature from perturbed runs; +inf if none within it, or the runs show no signal.
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame);
 

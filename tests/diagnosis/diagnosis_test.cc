@@ -230,8 +230,8 @@ TEST(PouredDemMechanism, IsSizedWithoutAttenuationAndItsCiHoldsTheRunsNoise)
   EXPECT_EQ(named, draws);
   EXPECT_EQ(covered, named);
   // Measured: mean error +0.0022, the estimates' SD 0.011 over these draws (a standard error
-  // of 0.0035); the tolerance is three of those.  The one-step estimate, uncorrected, is
-  // attenuated by -0.0165, below the truth in all 10.
+  // of 0.0035); the tolerance is three of those.  Uncorrected, the estimate was attenuated by
+  // -0.0165, below the truth in all 10 (the ranking's one step now takes the correction too).
   EXPECT_NEAR(error, 0.0, 0.0105);
 }
 
@@ -436,6 +436,42 @@ TEST(Confounded, MechanismsAreReportedNotSeparable)
   });
   EXPECT_TRUE(pair);
   EXPECT_TRUE(std::isnan(d.estimate));
+}
+
+// The same confusion with noisy perturbed runs (as poured ones are): each run is another
+// packing at 95 %.  Their noise lowers the cosine of the two signatures, which the test
+// compares as the signals' (Spearman's correction for attenuation), so the pair is still
+// reported; and their base runs, shared with the simulated mean, bias the noisy candidate's
+// score up (uncorrected it won two of these three draws), which the score takes out.
+TEST(Confounded, NoisyRunsOfTheSameDirectionAreStillReportedNotSeparable)
+{
+  for (std::uint64_t draw = 0; draw < 3; ++draw) {
+    const Case c(707 + draw);
+    std::mt19937_64 rng(7170 + draw);
+    const std::vector<PadTraces> other = c.rig.simulation(rng, seeds);
+    std::vector<PadTraces> perturbed = c.sim;
+    for (std::size_t k = 0; k < perturbed.size(); ++k)
+      for (std::size_t p = 0; p < perturbed[k].size(); ++p)
+        for (std::size_t i = 0; i < perturbed[k][p].value.size(); ++i) {
+          double& v = perturbed[k][p].value[i];
+          v = 0.95 * v + (other[k][p].value[i] - v);
+        }
+    const DemMechanism end_wall(dem_perturbation(MechanismKind::end_wall_friction), 0.3, c.sim,
+                                perturbed);
+    const std::unique_ptr<Mechanism> gen = generator(c.rig, MechanismKind::sensor_gain);
+    const double u = concealed_size(c.rig, *gen, 808 + draw, concealed_rise);
+    const Diagnosis d = c.run(recording_with(c.rig, gen.get(), -u, 808 + draw), {&end_wall});
+    SCOPED_TRACE(d.sentence);
+    const auto pair = std::find_if(d.inseparable.begin(), d.inseparable.end(), [](const auto& p) {
+      return (p.a == "sensor_gain" && p.b == "end_wall_friction") ||
+             (p.a == "end_wall_friction" && p.b == "sensor_gain");
+    });
+    ASSERT_NE(pair, d.inseparable.end());
+    EXPECT_GT(std::abs(pair->cosine), 0.9);
+    // Not separable, or the truth where the data favour it by more than the margin (measured:
+    // not_separable, sensor_gain by an LM of 13, not_separable); never the noisy candidate.
+    EXPECT_NE(d.mechanism, "end_wall_friction");
+  }
 }
 
 } // namespace
