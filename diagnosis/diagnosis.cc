@@ -232,7 +232,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, base.mean));
   std::vector<Eigen::VectorXd> signatures;
   std::vector<Score> scores;
-  std::vector<double> reliability, bias;
+  std::vector<double> reliability, bias, explains;
   for (const Mechanism* m : input.mechanisms) {
     const Eigen::VectorXd& z =
         signatures.emplace_back(projected_change(*m, model, all, frame, m->step()) / m->step());
@@ -243,10 +243,15 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     // covariance c with the residual, a bias of z'r that the score takes out (as the fit does).
     Score& s = scores.emplace_back(score_test(residual, z));
     bias.push_back(z2 > 0.0 ? noise.covariance / std::sqrt(z2) : 0.0);
+    // What the candidate's fitted effect removes of chi^2 is its signal's share of the score:
+    // (z'r - c)^2 / (z'z - v), as the fit sizes it.
+    explains.push_back(s.lm);
     if (noise.covariance != 0.0 && z2 > 0.0) {
       const double t = z.dot(residual) - noise.covariance;
+      const double signal = z2 - std::min(noise.variance, 0.5 * z2);
       s.lm = t * t / z2;
-      s.step = t / (z2 - std::min(noise.variance, 0.5 * z2));
+      s.step = t / signal;
+      explains.back() = t * t / signal;
     }
     // One-sided where the parameter is: a noise floor, hysteresis, creep or saturation the
     // residual asks to be negative explains nothing.
@@ -299,7 +304,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   const Mechanism* chosen = nullptr;
   if (out.mismatch) {
     out.mechanism = "unexplained";
-    if (!order.empty() && scores[order[0]].lm >= settings.explained_share * excess) {
+    if (!order.empty() && explains[order[0]] >= settings.explained_share * excess) {
       chosen = input.mechanisms[order[0]];
       out.mechanism = chosen->name();
       for (const Inseparable& pair : out.inseparable)
@@ -468,7 +473,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   "%.0f %% of the excess chi^2.",
                   format_windows(out.located).c_str(),
                   out.ranking.empty() ? "none" : out.ranking[0].mechanism.c_str(),
-                  out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * out.ranking[0].lm / excess);
+                  out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * explains[order[0]] / excess);
   } else if (out.mechanism == "not_separable") {
     std::snprintf(buffer, sizeof buffer,
                   "Mismatch at %s, explained equally by %s and %s, which this recording cannot "
