@@ -94,10 +94,9 @@ double signature_reliability(const Mechanism& m, const SimulationModel& model,
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame)
 {
-  // What of a signature from perturbed runs is their noise shows no change of the parameter.
-  const double signal = std::sqrt(signature_reliability(m, model, index, frame));
-  if (signal == 0.0)
-    return std::numeric_limits<double>::infinity();
+  // What of a signature from perturbed runs is their noise shows no change of the parameter;
+  // the reliability is taken as half at least, as in the fit (v from few runs is itself noisy).
+  const double signal = std::sqrt(std::max(0.5, signature_reliability(m, model, index, frame)));
   const auto norm = [&](double u) {
     return signal * projected_change(m, model, index, frame, u).norm();
   };

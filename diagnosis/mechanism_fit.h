@@ -44,7 +44,7 @@ double signature_reliability(const Mechanism& m, const SimulationModel& model,
 
 // The smallest change of u whose projected change has norm 3, i.e. that the score test would
 // show at z = 3, in the directions the mechanism's range allows, counting only the signal of a
-// signature from perturbed runs; +inf if none within it, or the runs show no signal.
+// signature from perturbed runs (half of it at least); +inf if none within its range.
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame);
 
