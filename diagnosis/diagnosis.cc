@@ -248,7 +248,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     explains.push_back(s.lm);
     if (noise.covariance != 0.0 && z2 > 0.0) {
       const double t = z.dot(residual) - noise.covariance;
-      const double signal = z2 - std::min(noise.variance, 0.5 * z2);
+      const double signal = z2 - std::min(noise.variance, (1.0 - reliability_floor) * z2);
       s.lm = t * t / z2;
       s.step = t / signal;
       explains.back() = t * t / signal;
@@ -272,12 +272,12 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size(); ++j) {
       // The noise of perturbed runs lowers a cosine by the square root of each reliability
-      // (Spearman's attenuation): the directions compared are the signals', as far as the
-      // fit's floor of half a signature goes.
-      const double cos = std::clamp(signature_cosine(signatures[order[i]], signatures[order[j]]) /
-                                        std::sqrt(std::max(reliability[order[i]], 0.5) *
-                                                  std::max(reliability[order[j]], 0.5)),
-                                    -1.0, 1.0);
+      // (Spearman's attenuation): the directions compared are the signals'.
+      const double cos =
+          std::clamp(signature_cosine(signatures[order[i]], signatures[order[j]]) /
+                         std::sqrt(std::max(reliability[order[i]], reliability_floor) *
+                                   std::max(reliability[order[j]], reliability_floor)),
+                     -1.0, 1.0);
       if (std::abs(cos) > settings.inseparable_cosine)
         out.inseparable.push_back(
             {out.ranking[i].mechanism, out.ranking[j].mechanism, cos,

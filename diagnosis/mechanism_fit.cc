@@ -96,7 +96,8 @@ double detection_limit(const Mechanism& m, const SimulationModel& model,
 {
   // What of a signature from perturbed runs is their noise shows no change of the parameter;
   // the reliability is taken as half at least, as in the fit (v from few runs is itself noisy).
-  const double signal = std::sqrt(std::max(0.5, signature_reliability(m, model, index, frame)));
+  const double signal =
+      std::sqrt(std::max(reliability_floor, signature_reliability(m, model, index, frame)));
   const auto norm = [&](double u) {
     return signal * projected_change(m, model, index, frame, u).norm();
   };
@@ -141,7 +142,7 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   // curvature at least.
   const SignatureNoise noise = signature_noise(m, model, index, frame, signature);
   const double z2 = signature.squaredNorm();
-  const double v = std::min(noise.variance, 0.5 * z2);
+  const double v = std::min(noise.variance, (1.0 - reliability_floor) * z2);
   const auto corrected = [&](double u) { return chi2(u) + 2.0 * u * noise.covariance - u * u * v; };
   const Score s = score_test(base_residual, signature);
   const double information = s.information * (z2 > 0.0 ? (z2 - v) / z2 : 1.0);

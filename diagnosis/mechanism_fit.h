@@ -33,6 +33,11 @@ struct SignatureNoise
   double variance = 0.0;
   double covariance = 0.0;
 };
+
+// A signature's reliability is taken as this at least wherever it corrects a score, a fit, a
+// limit or a cosine: v from a few runs is noisy itself, and a correction by it keeps half the
+// signature.
+inline constexpr double reliability_floor = 0.5;
 SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
                                const std::vector<std::size_t>& index, const ProjectedFrame& frame,
                                const Eigen::VectorXd& signature);
