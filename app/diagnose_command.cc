@@ -125,13 +125,15 @@ nlohmann::json DiagnoseCommand::run(const RunContext& context)
     // runs, which it shares); rank 0 reports it.
     d = analyse();
   } catch (const dem::Interrupted&) {
+    // The runs of finished batches, and those of the interrupted one that finished: all kept.
+    const std::size_t kept =
+        static_cast<std::size_t>(simulations_ + reused_) + batch_.finished_before_interrupt();
     const nlohmann::json stopped = {{"interrupted", true},
-                                    {"simulations", simulations_},
-                                    {"reused_runs", reused_},
+                                    {"runs_kept", kept},
                                     {"run_cache", cache_dir.string()},
                                     {"wall_s", now() - start_}};
     if (rank_ == 0) {
-      std::cerr << "diagnose: interrupted after " << simulations_ << " simulations; they are in "
+      std::cerr << "diagnose: interrupted after " << kept << " runs; they are in "
                 << cache_dir.string() << ", and the same command with --set \"diagnosis/run "
                 << "cache=" << cache_dir.string() << "\" continues from them\n";
       output::write_file_atomically(context.output_dir / "summary.json", stopped.dump(2) + "\n");

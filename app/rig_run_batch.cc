@@ -41,9 +41,12 @@ std::vector<RigRun> RigRunBatch::run()
   std::vector<Entry> entries = std::move(entries_);
   entries_.clear();
   std::vector<RigRun> results;
+  finished_ = 0;
   if (ranks_ <= 1) {
-    for (const Entry& e : entries)
+    for (const Entry& e : entries) {
       results.push_back(e.run(e.keep));
+      ++finished_;
+    }
     return results;
   }
   const std::size_t first_rank = next_rank_;
@@ -59,6 +62,7 @@ std::vector<RigRun> RigRunBatch::run()
       std::string packing;
       const RigRun r = entries[i].run(entries[i].keep ? &packing : nullptr);
       bytes[i] = rig_run_bytes(r, packing);
+      ++finished_;
     } catch (const dem::Interrupted&) {
       outcome = interrupted;
     } catch (const std::exception& e) {
@@ -70,6 +74,9 @@ std::vector<RigRun> RigRunBatch::run()
   int worst = outcome;
   MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   if (worst == interrupted) {
+    unsigned long long finished = finished_;
+    MPI_Allreduce(MPI_IN_PLACE, &finished, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    finished_ = finished;
     dem::InterruptGuard::request(); // the ranks not signalled exit as interrupted too
     throw dem::Interrupted();
   }

@@ -30,6 +30,8 @@ public:
   // rank, in the order added; then the batch is empty.  If a run throws on one rank, every rank
   // throws: dem::Interrupted after Ctrl-C, else std::runtime_error with that run's message.
   std::vector<RigRun> run();
+  // How many runs of the last batch finished on all ranks before it was interrupted.
+  std::size_t finished_before_interrupt() const { return finished_; }
 
 private:
   struct Entry
@@ -39,6 +41,7 @@ private:
   };
   int rank_, ranks_;
   std::size_t next_rank_ = 0;
+  std::size_t finished_ = 0;
   std::vector<Entry> entries_;
 };
 

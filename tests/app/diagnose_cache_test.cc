@@ -92,7 +92,7 @@ TEST(RunCache, AnInterruptedDiagnosisContinuesFromItsRuns)
   const nlohmann::json summary = stopped.summary();
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   EXPECT_EQ(summary["run_cache"], runs);
-  EXPECT_GE(summary["simulations"].get<int>(), 1);
+  EXPECT_GE(summary["runs_kept"].get<int>(), 1);
   const nlohmann::json resumed = diagnose(recordings, runs);
   EXPECT_GE(resumed["reused_runs"].get<int>(), 1);
   EXPECT_EQ(resumed["reused_runs"].get<int>() + resumed["simulations"].get<int>(), 5);
