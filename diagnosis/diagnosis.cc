@@ -238,7 +238,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
         signatures.emplace_back(projected_change(*m, model, all, frame, m->step()) / m->step());
     const SignatureNoise noise = signature_noise(*m, model, all, frame, z);
     const double z2 = z.squaredNorm();
-    reliability.push_back(z2 > 0.0 ? std::clamp(1.0 - noise.variance / z2, 0.0, 1.0) : 1.0);
+    reliability.push_back(noise.reliability(z2));
     // Perturbed runs share base runs with the simulated mean: their signature's noise has the
     // covariance c with the residual, a bias of z'r that the score takes out (as the fit does).
     Score& s = scores.emplace_back(score_test(residual, z));
@@ -248,7 +248,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     explains.push_back(s.lm);
     if (noise.covariance != 0.0 && z2 > 0.0) {
       const double t = z.dot(residual) - noise.covariance;
-      const double signal = z2 - std::min(noise.variance, (1.0 - reliability_floor) * z2);
+      const double signal = noise.signal(z2);
       s.lm = t * t / z2;
       s.step = t / signal;
       explains.back() = t * t / signal;
@@ -258,7 +258,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     const double step = scores.back().step;
     if ((m->lower() >= 0.0 && step < 0.0) || (m->upper() <= 0.0 && step > 0.0))
       scores.back().lm = 0.0;
-    out.detection_limits.emplace_back(m->name(), detection_limit(*m, model, all, frame));
+    out.detection_limits.emplace_back(m->name(),
+                                      detection_limit(*m, model, all, frame, reliability.back()));
   }
   std::vector<std::size_t> order(input.mechanisms.size());
   std::iota(order.begin(), order.end(), 0);

@@ -78,26 +78,13 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
   return frame.reduce(d);
 }
 
-double signature_reliability(const Mechanism& m, const SimulationModel& model,
-                             const std::vector<std::size_t>& index, const ProjectedFrame& frame)
-{
-  if (m.signature_seeds().size() < 2)
-    return 1.0;
-  const Eigen::VectorXd signature = projected_change(m, model, index, frame, m.step()) / m.step();
-  const double z2 = signature.squaredNorm();
-  if (z2 == 0.0)
-    return 0.0;
-  return std::clamp(1.0 - signature_noise(m, model, index, frame, signature).variance / z2, 0.0,
-                    1.0);
-}
-
 double detection_limit(const Mechanism& m, const SimulationModel& model,
-                       const std::vector<std::size_t>& index, const ProjectedFrame& frame)
+                       const std::vector<std::size_t>& index, const ProjectedFrame& frame,
+                       double reliability)
 {
   // What of a signature from perturbed runs is their noise shows no change of the parameter;
   // the reliability is taken as half at least, as in the fit (v from few runs is itself noisy).
-  const double signal =
-      std::sqrt(std::max(reliability_floor, signature_reliability(m, model, index, frame)));
+  const double signal = std::sqrt(std::max(reliability_floor, reliability));
   const auto norm = [&](double u) {
     return signal * projected_change(m, model, index, frame, u).norm();
   };
@@ -142,7 +129,7 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   // curvature at least.
   const SignatureNoise noise = signature_noise(m, model, index, frame, signature);
   const double z2 = signature.squaredNorm();
-  const double v = std::min(noise.variance, (1.0 - reliability_floor) * z2);
+  const double v = z2 - noise.signal(z2);
   const auto corrected = [&](double u) { return chi2(u) + 2.0 * u * noise.covariance - u * u * v; };
   const Score s = score_test(base_residual, signature);
   const double information = s.information * (z2 > 0.0 ? (z2 - v) / z2 : 1.0);

@@ -9,6 +9,7 @@
 #include "diagnosis/score_test.h"
 #include "diagnosis/simulation_model.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -28,30 +29,36 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
 // change per unit u), per unit u: the variance of the mean signature, from the runs' spread
 // about it, and its covariance with the residual, which it has through the base runs that it
 // and the simulated mean share.  Zero for an exact operator.
-struct SignatureNoise
-{
-  double variance = 0.0;
-  double covariance = 0.0;
-};
-
 // A signature's reliability is taken as this at least wherever it corrects a score, a fit, a
 // limit or a cosine: v from a few runs is noisy itself, and a correction by it keeps half the
 // signature.
 inline constexpr double reliability_floor = 0.5;
+
+struct SignatureNoise
+{
+  double variance = 0.0;
+  double covariance = 0.0;
+
+  // Of a signature whose whitened square is z2: the share that is not noise (0 to 1), and the
+  // signal's square z2 - v, kept at the floor's share of z2 at least.
+  double reliability(double z2) const
+  {
+    return z2 > 0.0 ? std::clamp(1.0 - variance / z2, 0.0, 1.0) : 1.0;
+  }
+  double signal(double z2) const { return z2 - std::min(variance, (1.0 - reliability_floor) * z2); }
+};
+
 SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
                                const std::vector<std::size_t>& index, const ProjectedFrame& frame,
                                const Eigen::VectorXd& signature);
 
-// The share of a signature's whitened, projected square that is not the noise of its perturbed
-// runs (1 for an exact operator), from their spread about their mean; 0 to 1.
-double signature_reliability(const Mechanism& m, const SimulationModel& model,
-                             const std::vector<std::size_t>& index, const ProjectedFrame& frame);
-
 // The smallest change of u whose projected change has norm 3, i.e. that the score test would
 // show at z = 3, in the directions the mechanism's range allows, counting only the signal of a
-// signature from perturbed runs (half of it at least); +inf if none within its range.
+// signature from perturbed runs (`reliability`, half of it at least); +inf if none within its
+// range.
 double detection_limit(const Mechanism& m, const SimulationModel& model,
-                       const std::vector<std::size_t>& index, const ProjectedFrame& frame);
+                       const std::vector<std::size_t>& index, const ProjectedFrame& frame,
+                       double reliability = 1.0);
 
 struct MechanismFit
 {
