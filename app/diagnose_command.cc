@@ -324,7 +324,11 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
                        {"kind", w.kind}});
   nlohmann::json ranking = nlohmann::json::array();
   for (const diagnosis::RankedMechanism& r : d.ranking)
-    ranking.push_back({{"mechanism", r.mechanism}, {"lm", r.lm}, {"step_estimate", r.estimate}});
+    ranking.push_back({{"mechanism", r.mechanism},
+                       {"lm", r.lm},
+                       {"step_estimate", r.estimate},
+                       {"contest_lm", finite_or_null(r.contest_lm)},
+                       {"contest_step_estimate", finite_or_null(r.contest_estimate)}});
   nlohmann::json limits = nlohmann::json::object();
   for (const auto& [name, limit] : d.detection_limits)
     limits[name] = finite_or_null(limit);
@@ -402,13 +406,16 @@ void DiagnoseCommand::report(const diagnosis::Diagnosis& d) const
   for (const diagnosis::LocatedWindow& w : d.located)
     std::printf("  %-13s phase %.2f-%.2f  z %6.1f  %s\n", w.pad.c_str(), w.phase_start, w.phase_end,
                 w.max_z, w.kind.c_str());
-  std::printf("  %-20s %10s %14s\n", "mechanism", "LM", "limit");
+  std::printf("  %-20s %10s %10s %14s\n", "mechanism", "LM", "contest", "limit");
   for (const diagnosis::RankedMechanism& r : d.ranking) {
     double limit = 0.0;
     for (const auto& [name, l] : d.detection_limits)
       if (name == r.mechanism)
         limit = l;
-    std::printf("  %-20s %10.1f %14.4g\n", r.mechanism.c_str(), r.lm, limit);
+    char contest[32] = "-";
+    if (std::isfinite(r.contest_lm))
+      std::snprintf(contest, sizeof contest, "%.1f", r.contest_lm);
+    std::printf("  %-20s %10.1f %10s %14.4g\n", r.mechanism.c_str(), r.lm, contest, limit);
   }
   std::printf("  %s\n", d.sentence.c_str());
   std::fflush(stdout);
@@ -424,9 +431,14 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
      << d.sentence << "\n\n## Where (z by pad and phase bin)\n\n"
      << markdown_map(d, d.phase_bins) << "\nGlobal test: chi^2 = " << d.global.chi2 << " ("
      << d.global.null_mean << " expected), p = " << d.p_value
-     << ".\n\n## Ranking (score test)\n\n| mechanism | LM | detection limit |\n|---|---|---|\n";
+     << ".\n\n## Ranking (score test)\n\nLM is the score of the library's signature; a "
+        "contender's LM at its estimate, from runs there, ranks it.\n\n| mechanism | LM | LM at "
+        "estimate | detection limit |\n|---|---|---|---|\n";
   for (const diagnosis::RankedMechanism& r : d.ranking) {
     md << "| " << r.mechanism << " | " << r.lm << " | ";
+    if (std::isfinite(r.contest_lm))
+      md << r.contest_lm;
+    md << " | ";
     for (const auto& [name, l] : d.detection_limits)
       if (name == r.mechanism)
         md << l;

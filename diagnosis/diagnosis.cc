@@ -147,17 +147,62 @@ std::string format_windows(const std::vector<LocatedWindow>& located)
   return s;
 }
 
+// A candidate's score test on all cells (step 5), with its signature and that signature's noise.
+struct Candidate
+{
+  const Mechanism* mechanism = nullptr; // the library's, or the contest's secant at its estimate
+  const Mechanism* library = nullptr;
+  Eigen::VectorXd signature; // projected change per unit u
+  Score score;               // corrected for the signature's noise
+  double reliability = 1.0;  // of the signature
+  double bias = 0.0;         // of z'r / |z|, through the base runs it shares with the mean
+  double explains = 0.0;     // of chi^2, by the fitted effect of the signature's signal
+  double library_lm = 0.0, library_estimate = 0.0; // the library signature's score and step
+  bool refined = false;                            // by the contest
+};
+
+Candidate score_candidate(const Mechanism& m, const SimulationModel& model,
+                          const std::vector<std::size_t>& all, const ProjectedFrame& frame,
+                          const Eigen::VectorXd& residual)
+{
+  Candidate c;
+  c.mechanism = c.library = &m;
+  c.signature = projected_change(m, model, all, frame, m.step()) / m.step();
+  const Eigen::VectorXd& z = c.signature;
+  const SignatureNoise noise = signature_noise(m, model, all, frame, z);
+  const double z2 = z.squaredNorm();
+  c.reliability = noise.reliability(z2);
+  c.score = score_test(residual, z);
+  c.explains = c.score.lm;
+  // Perturbed runs share base runs with the simulated mean: their signature's noise has the
+  // covariance c with the residual, a bias of z'r that the score takes out (as the fit does).
+  // What the fitted effect removes of chi^2 is the signal's share, (z'r - c)^2 / (z'z - v).
+  if (noise.covariance != 0.0 && z2 > 0.0) {
+    const double t = z.dot(residual) - noise.covariance;
+    c.bias = noise.covariance / std::sqrt(z2);
+    c.score.lm = t * t / z2;
+    c.score.step = t / noise.signal(z2);
+    c.explains = t * t / noise.signal(z2);
+  }
+  // One-sided where the parameter is: a noise floor, hysteresis, creep or saturation the
+  // residual asks to be negative explains nothing.
+  if ((m.lower() >= 0.0 && c.score.step < 0.0) || (m.upper() <= 0.0 && c.score.step > 0.0))
+    c.score.lm = 0.0;
+  c.library_lm = c.score.lm;
+  c.library_estimate = m.reported(std::clamp(c.score.step, m.lower(), m.upper()));
+  return c;
+}
+
 // The named mechanism's partner (a sensor has several effects): each other candidate's score
 // test against what the fitted mechanism leaves, with the fitted one's own direction there
 // projected out, so that its curvature (saturation's kink) is not another's to explain.  The
 // significant one with the largest LM, Bonferroni over the others; empty if none.
 // `sim` is the model with the fitted mechanism at u, `cells` and `rec` the recording as the fit
 // aligns it.
-Besides besides_the_fitted(const std::vector<const Mechanism*>& mechanisms, std::size_t named,
+Besides besides_the_fitted(const std::vector<Candidate>& candidates, std::size_t named,
                            const Mechanism& fitted, double u, const SimulationModel& model,
                            const CellEstimate& sim, const std::vector<std::size_t>& all,
-                           const ProjectedFrame& frame,
-                           const std::vector<Eigen::VectorXd>& signatures, const CycleCells& cells,
+                           const ProjectedFrame& frame, const CycleCells& cells,
                            const CellEstimate& rec, double alpha)
 {
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, sim.mean));
@@ -167,17 +212,18 @@ Besides besides_the_fitted(const std::vector<const Mechanism*>& mechanisms, std:
                                projected_change(fitted, model, all, frame, lo))
                                   .normalized();
   Besides out;
-  for (std::size_t k = 0; k < mechanisms.size(); ++k) {
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (k == named)
       continue;
-    const Mechanism& m = *mechanisms[k];
-    const Eigen::VectorXd z = signatures[k] - signatures[k].dot(own) * own;
-    if (z.norm() <= 1e-6 * signatures[k].norm())
+    const Mechanism& m = *candidates[k].mechanism;
+    const Eigen::VectorXd& signature = candidates[k].signature;
+    const Eigen::VectorXd z = signature - signature.dot(own) * own;
+    if (z.norm() <= 1e-6 * signature.norm())
       continue; // parallel: nothing of its own
     const Score s = score_test(residual, z);
     if ((m.lower() >= 0.0 && s.step < 0.0) || (m.upper() <= 0.0 && s.step > 0.0))
       continue;
-    const double p = std::min(1.0, static_cast<double>(mechanisms.size() - 1) *
+    const double p = std::min(1.0, static_cast<double>(candidates.size() - 1) *
                                        robust_score_p(frame, residual, z.normalized(), cells, rec));
     if (p < alpha && s.lm > out.lm)
       out = {m.name(), s.lm, p, m.reported(std::clamp(s.step, m.lower(), m.upper()))};
@@ -230,91 +276,101 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   // 5. Rank, on all cells, with the phase shift projected out.
   const ProjectedFrame frame = noise_frame(rec.variance, base, all, bins, shift);
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, base.mean));
-  std::vector<Eigen::VectorXd> signatures;
-  std::vector<Score> scores;
-  std::vector<double> reliability, bias, explains;
+  std::vector<Candidate> candidates;
   for (const Mechanism* m : input.mechanisms) {
-    const Eigen::VectorXd& z =
-        signatures.emplace_back(projected_change(*m, model, all, frame, m->step()) / m->step());
-    const SignatureNoise noise = signature_noise(*m, model, all, frame, z);
-    const double z2 = z.squaredNorm();
-    reliability.push_back(noise.reliability(z2));
-    // Perturbed runs share base runs with the simulated mean: their signature's noise has the
-    // covariance c with the residual, a bias of z'r that the score takes out (as the fit does).
-    Score& s = scores.emplace_back(score_test(residual, z));
-    bias.push_back(z2 > 0.0 ? noise.covariance / std::sqrt(z2) : 0.0);
-    // What the candidate's fitted effect removes of chi^2 is its signal's share of the score:
-    // (z'r - c)^2 / (z'z - v), as the fit sizes it.
-    explains.push_back(s.lm);
-    if (noise.covariance != 0.0 && z2 > 0.0) {
-      const double t = z.dot(residual) - noise.covariance;
-      const double signal = noise.signal(z2);
-      s.lm = t * t / z2;
-      s.step = t / signal;
-      explains.back() = t * t / signal;
-    }
-    // One-sided where the parameter is: a noise floor, hysteresis, creep or saturation the
-    // residual asks to be negative explains nothing.
-    const double step = scores.back().step;
-    if ((m->lower() >= 0.0 && step < 0.0) || (m->upper() <= 0.0 && step > 0.0))
-      scores.back().lm = 0.0;
+    const Candidate& c = candidates.emplace_back(score_candidate(*m, model, all, frame, residual));
     out.detection_limits.emplace_back(m->name(),
-                                      detection_limit(*m, model, all, frame, reliability.back()));
+                                      detection_limit(*m, model, all, frame, c.reliability));
   }
-  std::vector<std::size_t> order(input.mechanisms.size());
+  std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return scores[a].lm > scores[b].lm; });
-  for (std::size_t k : order) {
-    const Mechanism& m = *input.mechanisms[k];
-    out.ranking.push_back(
-        {m.name(), scores[k].lm, m.reported(std::clamp(scores[k].step, m.lower(), m.upper()))});
-  }
-  for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      // The noise of perturbed runs lowers a cosine by the square root of each reliability
-      // (Spearman's attenuation): the directions compared are the signals'.
-      const double cos =
-          std::clamp(signature_cosine(signatures[order[i]], signatures[order[j]]) /
-                         std::sqrt(std::max(reliability[order[i]], reliability_floor) *
-                                   std::max(reliability[order[j]], reliability_floor)),
-                     -1.0, 1.0);
-      if (std::abs(cos) > settings.inseparable_cosine)
-        out.inseparable.push_back(
-            {out.ranking[i].mechanism, out.ranking[j].mechanism, cos,
-             separating_measurement(signatures[order[i]], signatures[order[j]], scores[order[i]].lm,
-                                    input.pads, bins)});
-    }
+  const auto by_score = [&] {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return candidates[a].score.lm > candidates[b].score.lm;
+    });
+  };
+  by_score();
 
   // The global test: the omnibus chi^2, or any candidate's score test, rejects "no mismatch".
   // The omnibus test sees any difference but spreads its power over all cells; a score test
   // sees one signature with all of it.  Bonferroni over the 1 + L tests keeps the level alpha.
   double p_score = 1.0;
-  for (std::size_t k = 0; k < signatures.size(); ++k)
-    if (scores[k].lm > 0.0)
-      p_score = std::min(p_score, robust_score_p(frame, residual, signatures[k].normalized(),
-                                                 rec_cells, rec, bias[k]));
+  for (const Candidate& c : candidates)
+    if (c.score.lm > 0.0)
+      p_score = std::min(p_score, robust_score_p(frame, residual, c.signature.normalized(),
+                                                 rec_cells, rec, c.bias));
   const double tests = 2.0;
-  out.p_value = std::min(
-      1.0, tests * std::min(out.global.p_value, p_score * std::max<std::size_t>(1, scores.size())));
+  out.p_value =
+      std::min(1.0, tests * std::min(out.global.p_value,
+                                     p_score * std::max<std::size_t>(1, candidates.size())));
   out.mismatch = out.p_value < settings.alpha;
+
+  // The contest.  A score test is local: a DEM response two steps out need not follow the
+  // secant of its first step, and a close race can go to an exact operator that only bends the
+  // same way.  Where candidates score within `contest_share` of the best, each one that
+  // simulations refine is scored again with the secant through runs at its one-step estimate,
+  // and those scores decide.
+  std::vector<std::unique_ptr<Mechanism>> refinements; // outlive the cells they make
+  if (out.mismatch && input.refine && settings.refinements > 0 && !order.empty()) {
+    const double best = candidates[order[0]].score.lm;
+    std::vector<std::size_t> contenders;
+    for (std::size_t k : order)
+      if (candidates[k].score.lm > 0.0 && candidates[k].score.lm >= settings.contest_share * best)
+        contenders.push_back(k);
+    for (std::size_t k : contenders.size() > 1 ? contenders : std::vector<std::size_t>{}) {
+      const Mechanism& m = *candidates[k].mechanism;
+      std::unique_ptr<Mechanism> at_estimate =
+          input.refine(m, m.reported(std::clamp(candidates[k].score.step, m.lower(), m.upper())));
+      if (!at_estimate)
+        continue;
+      Candidate refined = score_candidate(*at_estimate, model, all, frame, residual);
+      refined.library_lm = candidates[k].library_lm;
+      refined.library_estimate = candidates[k].library_estimate;
+      refined.refined = true;
+      candidates[k] = std::move(refined);
+      refinements.push_back(std::move(at_estimate));
+    }
+    by_score();
+  }
+  for (std::size_t k : order) {
+    const Candidate& c = candidates[k];
+    const Mechanism& m = *c.mechanism;
+    out.ranking.push_back(
+        {m.name(), c.library_lm, c.library_estimate, c.refined ? c.score.lm : nan,
+         c.refined ? m.reported(std::clamp(c.score.step, m.lower(), m.upper())) : nan});
+  }
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const Candidate &a = candidates[order[i]], &b = candidates[order[j]];
+      // The noise of perturbed runs lowers a cosine by the square root of each reliability
+      // (Spearman's attenuation): the directions compared are the signals'.
+      const double cos = std::clamp(signature_cosine(a.signature, b.signature) /
+                                        std::sqrt(std::max(a.reliability, reliability_floor) *
+                                                  std::max(b.reliability, reliability_floor)),
+                                    -1.0, 1.0);
+      if (std::abs(cos) > settings.inseparable_cosine)
+        out.inseparable.push_back(
+            {out.ranking[i].mechanism, out.ranking[j].mechanism, cos,
+             separating_measurement(a.signature, b.signature, a.score.lm, input.pads, bins)});
+    }
 
   // The verdict.
   const double excess = out.global.chi2 - out.global.null_mean;
   out.mechanism = "none";
-  const Mechanism* chosen = nullptr;
+  const Candidate* chosen = nullptr;
   if (out.mismatch) {
     out.mechanism = "unexplained";
-    if (!order.empty() && explains[order[0]] >= settings.explained_share * excess) {
-      chosen = input.mechanisms[order[0]];
-      out.mechanism = chosen->name();
+    if (!order.empty() && candidates[order[0]].explains >= settings.explained_share * excess) {
+      chosen = &candidates[order[0]];
+      out.mechanism = chosen->mechanism->name();
       for (const Inseparable& pair : out.inseparable)
         if (pair.a == out.mechanism) {
           // Parallel signatures, and the data favour the best by less than a z of 3 between
           // them (LM_a - LM_b is their likelihood-ratio chi^2): it could be either.
-          const auto partner = std::find_if(out.ranking.begin(), out.ranking.end(),
-                                            [&](const auto& r) { return r.mechanism == pair.b; });
-          if (out.ranking.front().lm - partner->lm < settings.separation_lm) {
+          const auto partner = std::find_if(order.begin(), order.end(), [&](std::size_t k) {
+            return candidates[k].mechanism->name() == pair.b;
+          });
+          if (chosen->score.lm - candidates[*partner].score.lm < settings.separation_lm) {
             out.mechanism = "not_separable";
             chosen = nullptr;
           }
@@ -343,7 +399,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       train_pads.push_back(p);
   out.heldout_pad = n_pads > 1 ? input.pads[held_pad] : "";
 
-  std::vector<std::unique_ptr<Mechanism>> refinements; // outlive the cells they make
   out.first_estimate = nan;
   CycleCells fitted_cells = rec_cells; // the recording as the fitted simulation aligns it
   const CellEstimate sim_after = chosen ? [&] {
@@ -355,12 +410,17 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       return fit_mechanism(m, model, index, rec_train.mean,
                            noise_frame(rec_train.variance, base, index, bins, train_shift));
     };
-    MechanismFit fit = fit_on(rec_cells, *chosen);
-    const Mechanism* fitted = chosen;
+    const Mechanism* fitted = chosen->mechanism;
+    MechanismFit fit = fit_on(rec_cells, *fitted);
+    // The contest's secant at the one-step estimate is the first refinement.
+    if (chosen->refined) {
+      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library).u);
+      out.refinements = 1;
+    }
     // A linear response from one perturbed run (or a first-order operator) is biased at an
     // estimate several steps away: fit again to the secant through runs at the estimate, and
     // again while the estimate leaves the secant's runs (the refinement says when it is there).
-    for (int pass = 0; input.refine && pass < settings.refinements; ++pass) {
+    for (int pass = out.refinements; input.refine && pass < settings.refinements; ++pass) {
       // A DEM mechanism's signature, and every refinement, is the secant through runs at its
       // step: within a tenth of that step of the estimate, they are at the estimate already.
       const bool secant = pass > 0 || needs_simulation(fitted->kind());
@@ -371,7 +431,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       if (!next)
         break;
       if (pass == 0)
-        out.first_estimate = chosen->reported(fit.u);
+        out.first_estimate = fitted->reported(fit.u);
       refinements.push_back(std::move(next));
       fitted = refinements.back().get();
       fit = fit_on(rec_cells, *fitted);
@@ -413,10 +473,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
     CellEstimate after = model.cells(fitted, fit.u);
-    out.besides =
-        besides_the_fitted(input.mechanisms, order[0], *fitted, fit.u, model, after, all, frame,
-                           signatures, fitted_cells, recording_estimate(fitted_cells),
-                           settings.alpha);
+    out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
+                                     frame, fitted_cells, recording_estimate(fitted_cells),
+                                     settings.alpha);
     return after;
   }()
                                       : base;
@@ -469,12 +528,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   "what that rules out.",
                   out.global.chi2, out.global.null_mean, out.p_value);
   } else if (out.mechanism == "unexplained") {
-    std::snprintf(buffer, sizeof buffer,
-                  "Mismatch at %s, but no library mechanism explains it: the best, %s, explains "
-                  "%.0f %% of the excess chi^2.",
-                  format_windows(out.located).c_str(),
-                  out.ranking.empty() ? "none" : out.ranking[0].mechanism.c_str(),
-                  out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * explains[order[0]] / excess);
+    std::snprintf(
+        buffer, sizeof buffer,
+        "Mismatch at %s, but no library mechanism explains it: the best, %s, explains "
+        "%.0f %% of the excess chi^2.",
+        format_windows(out.located).c_str(),
+        out.ranking.empty() ? "none" : out.ranking[0].mechanism.c_str(),
+        out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * candidates[order[0]].explains / excess);
   } else if (out.mechanism == "not_separable") {
     std::snprintf(buffer, sizeof buffer,
                   "Mismatch at %s, explained equally by %s and %s, which this recording cannot "

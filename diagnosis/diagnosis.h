@@ -29,12 +29,16 @@ struct DiagnosisSettings
   double heldout_share = 0.3;      // of the recording's cycles, the last ones
   int heldout_pad = -1;            // index into the pads; -1: the last
   int refinements = 2;             // at most, of the chosen mechanism's secant (Refinement)
+  // Candidates scoring at least this share of the best's LM are scored again at their one-step
+  // estimates (the contest, where Refinement makes runs; none with refinements = 0).
+  double contest_share = 0.5;
 };
 
-// Simulations at the chosen mechanism's estimate `value` (in its parameter's units): the
-// mechanism whose signature is the secant through today's runs and runs at that value, its
-// internal coordinate the parameter's change, or nullptr where the signature is exact already
-// (the sensor operators) or the runs cannot be made.  `chosen` may be an earlier refinement.
+// Simulations at a candidate's estimate `value` (in its parameter's units), for the contest and
+// the fit: the mechanism whose signature is the secant through today's runs and runs at that
+// value, its internal coordinate the parameter's change, or nullptr where the signature is exact
+// already (the sensor operators) or the runs cannot be made.  `chosen` may be an earlier
+// refinement.
 using Refinement = std::function<std::unique_ptr<Mechanism>(const Mechanism& chosen, double value)>;
 
 struct DiagnosisInput
@@ -50,8 +54,11 @@ struct DiagnosisInput
 struct RankedMechanism
 {
   std::string mechanism;
-  double lm = 0.0;
+  double lm = 0.0;       // of the library signature
   double estimate = 0.0; // one Gauss-Newton step from today's model, in the parameter's units
+  // A contender's score with the secant through runs at `estimate`, which ranks it, and the
+  // Gauss-Newton step that secant gives; NaN for a candidate the contest did not refine.
+  double contest_lm = 0.0, contest_estimate = 0.0;
 };
 
 // A second mechanism besides the best (a sensor has several): its score test given the best,

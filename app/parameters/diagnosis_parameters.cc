@@ -91,7 +91,13 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                     "pours.");
   declare_quantity(prm, "refinements", "2", Integer(0, 5), "-",
                    "At most so many refits of a named DEM mechanism or rig_compliance to the "
-                   "secant through runs at its estimate (each costs a run per signature seed).");
+                   "secant through runs at its estimate (each costs a run per signature seed); "
+                   "0 also turns the contest off.");
+  declare_quantity(prm, "contest share", "0.5", Double(0.0, 1.0), "-",
+                   "Candidates whose score (LM) is at least this share of the best's are scored "
+                   "again with runs at their one-step estimates, and those scores decide: a DEM "
+                   "response need not stay linear over several steps. Each DEM contender costs a "
+                   "run per signature seed, which the fit reuses if it wins; 1: only ties.");
   prm.declare_entry("mechanisms", default_mechanisms, dealii::Patterns::Anything(),
                     "Candidate mechanisms, comma-separated, from: rolling_resistance, cohesion, "
                     "end_wall_friction, belt_friction, size_spread (one perturbed run per seed "
@@ -127,6 +133,7 @@ void DiagnosisParameters::parse(dealii::ParameterHandler& prm, double frequency)
                      " is more than diagnosis/seeds; allowed 1 to " + std::to_string(seeds));
   poured_signatures = prm.get("signature packing") == "poured";
   settings.refinements = prm.get_integer("refinements");
+  settings.contest_share = prm.get_double("contest share");
   simulated_cycles = prm.get_integer("simulated cycles");
   settings.phase_bins = prm.get_integer("phase bins");
   settings.discarded_cycles = prm.get_integer("discarded cycles");

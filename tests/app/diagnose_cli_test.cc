@@ -42,6 +42,9 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
                    "diagnosis/signature packing");
   expect_bad_input(d + "--set diagnosis/refinements=9 --recording \"left bottom=" + sample + "\"",
                    "diagnosis/refinements");
+  expect_bad_input(d + "--set \"diagnosis/contest share=1.5\" --recording \"left bottom=" + sample +
+                       "\"",
+                   "diagnosis/contest share");
   expect_bad_input("rig " + rig_case + "--recording \"left bottom=" + sample + "\"",
                    "--recording is an option of beltsim diagnose");
   expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");

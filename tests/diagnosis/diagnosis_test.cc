@@ -280,6 +280,65 @@ TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
   EXPECT_GE(d.ci_high, truth);
 }
 
+// A DEM response whose shape changes with its size: one library step is the second harmonic
+// alone, the secant the ranking scores, but the bed's pressure also scales by k (w^2 - w), a
+// gain's direction, which at w = 2.5 is the larger part of the effect.  The library signature
+// scores below sensor_gain; runs at its one-step estimate give the secant both parts, and that
+// score wins the contest.
+TEST(ContestedDemMechanism, ARaceTheLibraryStepLosesIsWonWithRunsAtTheEstimate)
+{
+  const Case c(909);
+  constexpr double harmonic = 0.3, k = 0.02;
+  const auto response = [&](PadTraces p, const analysis::CycleClock& clock, double w) {
+    for (analysis::Series& s : p)
+      for (double& v : s.value)
+        v *= 1.0 + k * (w * w - w);
+    return with_shape_change(std::move(p), clock, harmonic * w);
+  };
+  const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
+  const auto runs_at = [&](double w) {
+    std::vector<PadTraces> out;
+    for (const PadTraces& seed : c.sim)
+      out.push_back(response(seed, c.rig.simulation_clock(), w));
+    return out;
+  };
+  const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
+  const double w_truth = 2.5, truth = 0.3 + w_truth * step.step;
+  std::mt19937_64 rng(1010);
+  const PadTraces recording = c.rig.recording(
+      rng, [&](PadTraces p) { return response(std::move(p), c.rig.recording_clock(), w_truth); });
+
+  DiagnosisInput in{c.rig.pads, recording, c.sim, c.rig.simulation_clock(), {}, {}};
+  for (const auto& m : c.library)
+    in.mechanisms.push_back(m.get());
+  in.mechanisms.push_back(&rolling);
+  int refined = 0;
+  in.refine = [&](const Mechanism& chosen, double value) -> std::unique_ptr<Mechanism> {
+    if (chosen.kind() != MechanismKind::rolling_resistance)
+      return nullptr; // the trace operators are exact
+    ++refined;
+    DemPerturbation at = step;
+    at.step = value - 0.3;
+    return std::make_unique<DemMechanism>(at, 0.3, c.sim, runs_at(at.step / step.step));
+  };
+  DiagnosisSettings library_only;
+  library_only.refinements = 0;
+  const Diagnosis first = diagnose(in, library_only);
+  const Diagnosis d = diagnose(in, DiagnosisSettings{});
+  for (const RankedMechanism& r : d.ranking)
+    std::printf("%-20s LM %7.1f at estimate %7.1f\n", r.mechanism.c_str(), r.lm, r.contest_lm);
+  std::printf("library only: %s\ncontest: %s\n", first.sentence.c_str(), d.sentence.c_str());
+  // Without runs at the estimate, the library's step misattributes it.
+  EXPECT_EQ(first.mechanism, "sensor_gain");
+  ASSERT_EQ(d.mechanism, "rolling_resistance");
+  EXPECT_GT(d.ranking.front().contest_lm, d.ranking.front().lm);
+  EXPECT_GE(d.refinements, 1);
+  EXPECT_EQ(refined, d.refinements); // the fit reuses the contest's runs
+  EXPECT_LE(d.ci_low, truth);
+  EXPECT_GE(d.ci_high, truth);
+  EXPECT_LT(d.heldout_rmse_after, first.heldout_rmse_after);
+}
+
 // Hysteresis (an over-read while unloading) moves a pad's fundamental later, and with it the
 // first alignment, which puts the recording's fundamental on the simulation's.  Re-aligned on
 // the fitted simulation, the recording's clock is the rig's own again.
