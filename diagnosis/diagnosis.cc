@@ -317,7 +317,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     for (std::size_t k : order)
       if (candidates[k].score.lm > 0.0 && candidates[k].score.lm >= settings.contest_share * best)
         contenders.push_back(k);
-    for (std::size_t k : contenders.size() > 1 ? contenders : std::vector<std::size_t>{}) {
+    if (contenders.size() < 2)
+      contenders.clear(); // no race
+    for (std::size_t k : contenders) {
       const Mechanism& m = *candidates[k].mechanism;
       std::unique_ptr<Mechanism> at_estimate =
           input.refine(m, m.reported(std::clamp(candidates[k].score.step, m.lower(), m.upper())));
@@ -401,7 +403,14 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
 
   out.first_estimate = nan;
   CycleCells fitted_cells = rec_cells; // the recording as the fitted simulation aligns it
-  const CellEstimate sim_after = chosen ? [&] {
+  // A fit whose CI holds today's model names nothing: what it is fitted to could be no effect.
+  struct
+  {
+    std::string mechanism, parameter, unit;
+    double estimate = nan, low = nan, high = nan, today = nan;
+  } dismissed;
+  const analysis::CycleClock first_clock = out.recording_clock;
+  CellEstimate sim_after = chosen ? [&] {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
     const auto fit_on = [&](const CycleCells& cells, const Mechanism& m) {
@@ -472,6 +481,12 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
+    if (fit.low <= 0.0 && 0.0 <= fit.high) {
+      dismissed = {fitted->name(), out.parameter,  out.unit,
+                   out.estimate,   out.ci_low,     out.ci_high,
+                   fitted->reported(0.0)};
+      return base;
+    }
     CellEstimate after = model.cells(fitted, fit.u);
     out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
                                      frame, fitted_cells, recording_estimate(fitted_cells),
@@ -479,6 +494,18 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     return after;
   }()
                                       : base;
+  if (!dismissed.mechanism.empty()) {
+    out.mechanism = "unexplained";
+    chosen = nullptr;
+    out.recording_clock = first_clock;
+    out.realignment = 0.0;
+    fitted_cells = rec_cells;
+    out.parameter.clear();
+    out.unit.clear();
+    out.first_estimate = nan;
+    out.signature_sd = 0.0;
+    out.signature_reliability = 1.0;
+  }
   if (!chosen)
     out.estimate = out.ci_low = out.ci_high = nan;
 
@@ -527,6 +554,13 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   "(chi^2 = %.0f against %.0f expected, p = %.2f); the detection limits say "
                   "what that rules out.",
                   out.global.chi2, out.global.null_mean, out.p_value);
+  } else if (!dismissed.mechanism.empty()) {
+    std::snprintf(buffer, sizeof buffer,
+                  "Mismatch at %s, but no library mechanism explains it: the best, %s, fits "
+                  "%s = %.4g %s, but its 95 %% CI (%.4g to %.4g) holds today's %.4g.",
+                  format_windows(out.located).c_str(), dismissed.mechanism.c_str(),
+                  dismissed.parameter.c_str(), dismissed.estimate, dismissed.unit.c_str(),
+                  dismissed.low, dismissed.high, dismissed.today);
   } else if (out.mechanism == "unexplained") {
     std::snprintf(
         buffer, sizeof buffer,

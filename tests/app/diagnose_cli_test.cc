@@ -98,5 +98,40 @@ TEST(DiagnoseCommand, NamesAHysteresisInSynthesisedRecordings)
   EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "summary.json"));
 }
 
+// A DEM mechanism end to end on DEM recordings: rolling friction 0.88 where the case has 0.68,
+// synthesised from another packing (seed offset 1000) with TekScan noise, diagnosed with the
+// defaults (6 seeds, 3 poured signature seeds, 2 refinements) among another DEM candidate and
+// two sensor ones.  Measured (docs/diagnosis.md, the contest): LM 39.1 against end-wall
+// friction's 17.5, first estimate 0.901, refined to 1.116 (CI 0.729-1.504); 18 simulations.
+TEST(DiagnoseCommand, NamesAndSizesARollingResistanceInDemRecordings)
+{
+  const std::string dir = fresh_directory("diagnose_cli_rolling");
+  const ProcessResult s = run_beltsim("synth " + rig_case + cheap +
+                                      "--set synth/effect=rolling_resistance --set \"synth/effect "
+                                      "size=0.88\" --set \"synth/time step factor=1\" --json "
+                                      "--output " +
+                                      dir + "/synth");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  std::string recordings;
+  for (const char* pad : {"left bottom", "left top", "right bottom", "right top"})
+    recordings += std::string(" --recording \"") + pad + "=" +
+                  s.summary()["files"][pad].get<std::string>() + "\"";
+  const ProcessResult r = run_beltsim(
+      "diagnose " + rig_case + cheap +
+      "--set \"diagnosis/mechanisms=rolling_resistance, end_wall_friction, sensor_gain, "
+      "sensor_nonlinearity\"" +
+      recordings + " --json --output " + dir + "/d");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto d = r.summary();
+  ASSERT_EQ(d["mechanism"], "rolling_resistance") << d["sentence"];
+  EXPECT_EQ(d["parameter"], "material/rolling friction");
+  EXPECT_LE(d["ci_low"].get<double>(), 0.88) << d["sentence"];
+  EXPECT_GE(d["ci_high"].get<double>(), 0.88) << d["sentence"];
+  EXPECT_GE(d["refinements"].get<int>(), 1);
+  // 6 base runs, 3 per DEM candidate, 3 per refinement.
+  EXPECT_EQ(d["simulations"].get<int>(), 12 + 3 * d["refinements"].get<int>());
+  EXPECT_LT(d["heldout_rmse_after_Pa"].get<double>(), d["heldout_rmse_before_Pa"].get<double>());
+}
+
 } // namespace
 } // namespace beltsim::test

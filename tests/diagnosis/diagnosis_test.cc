@@ -280,6 +280,34 @@ TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
   EXPECT_GE(d.ci_high, truth);
 }
 
+// Poured runs whose packings spread like 100 Pa offsets and 14 % swing scales against the base
+// runs' 8 Pa: the candidate ranks first, but the jackknife over its 3 runs spreads its size
+// over today's model, and a fit whose CI holds today's model names nothing.  (Of 12 draws with
+// such runs explored, 2 were dismissed so, 6 fell short of half the excess chi^2 and 4 were
+// named.)
+TEST(PouredDemMechanism, WhoseFitCannotExcludeTodaysModelIsNotNamed)
+{
+  const Case c(5003);
+  SyntheticRig noisy = c.rig;
+  noisy.packing = 100.0;
+  noisy.swing_packing = 0.144;
+  std::mt19937_64 rng(6003);
+  std::vector<PadTraces> perturbed;
+  for (const PadTraces& poured : noisy.simulation(rng, 3))
+    perturbed.push_back(with_shape_change(poured, c.rig.simulation_clock(), 1.4));
+  const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
+                             perturbed);
+  const Diagnosis d = c.run(shape_changed_recording(c.rig, concealed_steps(c.rig)), {&rolling});
+  SCOPED_TRACE(d.sentence);
+  EXPECT_TRUE(d.mismatch);
+  ASSERT_FALSE(d.ranking.empty());
+  EXPECT_EQ(d.ranking.front().mechanism, "rolling_resistance");
+  EXPECT_EQ(d.mechanism, "unexplained");
+  EXPECT_TRUE(std::isnan(d.estimate));
+  EXPECT_NE(d.sentence.find("holds today's 0.3"), std::string::npos);
+  EXPECT_EQ(d.heldout_rmse_after, d.heldout_rmse_before);
+}
+
 // A DEM response whose shape changes with its size: one library step is the second harmonic
 // alone, the secant the ranking scores, but the bed's pressure also scales by k (w^2 - w), a
 // gain's direction, which at w = 2.5 is the larger part of the effect.  The library signature
