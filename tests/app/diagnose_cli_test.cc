@@ -86,7 +86,16 @@ TEST(DiagnoseCommand, NamesAHysteresisInSynthesisedRecordings)
                           "ci_high", "ranking", "detection_limits", "heldout_rmse_before_Pa",
                           "heldout_rmse_after_Pa", "simulations", "wall_s"})
     EXPECT_TRUE(d.contains(key)) << key;
-  EXPECT_EQ(d["simulations"].get<int>(), 3);
+  // 3 base runs, then 3 per contender that runs refine (rig_compliance's stroke) and per
+  // refinement of the fit after the contest's.
+  int contested = 0, winner_contested = 0;
+  for (const auto& r : d["ranking"])
+    if (!r["contest_lm"].is_null()) {
+      ++contested;
+      winner_contested += r["mechanism"] == d["mechanism"];
+    }
+  EXPECT_EQ(d["simulations"].get<int>(),
+            3 * (1 + contested + d["refinements"].get<int>() - winner_contested));
   EXPECT_TRUE(d["mismatch"].get<bool>()) << d["sentence"];
   bool scored = false;
   for (const auto& r : d["ranking"])
@@ -128,7 +137,8 @@ TEST(DiagnoseCommand, NamesAndSizesARollingResistanceInDemRecordings)
   EXPECT_LE(d["ci_low"].get<double>(), 0.88) << d["sentence"];
   EXPECT_GE(d["ci_high"].get<double>(), 0.88) << d["sentence"];
   EXPECT_GE(d["refinements"].get<int>(), 1);
-  // 6 base runs, 3 per DEM candidate, 3 per refinement.
+  // 6 base runs, 3 per DEM candidate, 3 per refinement (no contest: the end wall scores below
+  // half of rolling resistance).
   EXPECT_EQ(d["simulations"].get<int>(), 12 + 3 * d["refinements"].get<int>());
   EXPECT_LT(d["heldout_rmse_after_Pa"].get<double>(), d["heldout_rmse_before_Pa"].get<double>());
 }
