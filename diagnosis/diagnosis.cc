@@ -131,15 +131,16 @@ std::string separating_measurement(const Eigen::VectorXd& a, const Eigen::Vector
   return buffer;
 }
 
+// Where the mismatch is, as the sentence begins: "Mismatch <where>".
 std::string format_windows(const std::vector<LocatedWindow>& located)
 {
   if (located.empty())
-    return "no single window (|z| > 3)";
+    return "spread over the cells (no single window with |z| > 3)";
   std::vector<LocatedWindow> w = located;
   std::sort(w.begin(), w.end(),
             [](const auto& x, const auto& y) { return std::abs(x.max_z) > std::abs(y.max_z); });
   char buffer[200];
-  std::snprintf(buffer, sizeof buffer, "%s, phase %.2f-%.2f (%s, z = %.1f)", w[0].pad.c_str(),
+  std::snprintf(buffer, sizeof buffer, "at %s, phase %.2f-%.2f (%s, z = %.1f)", w[0].pad.c_str(),
                 w[0].phase_start, w[0].phase_end, w[0].kind.c_str(), w[0].max_z);
   std::string s = buffer;
   if (w.size() > 1)
@@ -556,7 +557,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   out.global.chi2, out.global.null_mean, out.p_value);
   } else if (!dismissed.mechanism.empty()) {
     std::snprintf(buffer, sizeof buffer,
-                  "Mismatch at %s, but no library mechanism explains it: the best, %s, fits "
+                  "Mismatch %s, but no library mechanism explains it: the best, %s, fits "
                   "%s = %.4g %s, but its 95 %% CI (%.4g to %.4g) holds today's %.4g.",
                   format_windows(out.located).c_str(), dismissed.mechanism.c_str(),
                   dismissed.parameter.c_str(), dismissed.estimate, dismissed.unit.c_str(),
@@ -564,21 +565,21 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   } else if (out.mechanism == "unexplained") {
     std::snprintf(
         buffer, sizeof buffer,
-        "Mismatch at %s, but no library mechanism explains it: the best, %s, explains "
+        "Mismatch %s, but no library mechanism explains it: the best, %s, explains "
         "%.0f %% of the excess chi^2.",
         format_windows(out.located).c_str(),
         out.ranking.empty() ? "none" : out.ranking[0].mechanism.c_str(),
         out.ranking.empty() || excess <= 0 ? 0.0 : 100.0 * candidates[order[0]].explains / excess);
   } else if (out.mechanism == "not_separable") {
     std::snprintf(buffer, sizeof buffer,
-                  "Mismatch at %s, explained equally by %s and %s, which this recording cannot "
+                  "Mismatch %s, explained equally by %s and %s, which this recording cannot "
                   "tell apart (cosine %.2f): %s.",
                   format_windows(out.located).c_str(), out.inseparable[0].a.c_str(),
                   out.inseparable[0].b.c_str(), out.inseparable[0].cosine,
                   out.inseparable[0].separating.c_str());
   } else {
     std::snprintf(buffer, sizeof buffer,
-                  "Mismatch at %s: %s, %s = %.4g %s (95 %% CI %.4g to %.4g); the held-out RMSE "
+                  "Mismatch %s: %s, %s = %.4g %s (95 %% CI %.4g to %.4g); the held-out RMSE "
                   "%s from %.1f to %.1f Pa (%+.0f %%).",
                   format_windows(out.located).c_str(), out.mechanism.c_str(), out.parameter.c_str(),
                   out.estimate, out.unit.c_str(), out.ci_low, out.ci_high,
