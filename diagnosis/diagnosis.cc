@@ -410,8 +410,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     std::string mechanism, parameter, unit;
     double estimate = nan, low = nan, high = nan, today = nan;
   } dismissed;
-  const analysis::CycleClock first_clock = out.recording_clock;
-  CellEstimate sim_after = chosen ? [&] {
+  const CellEstimate sim_after = chosen ? [&] {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
     const auto fit_on = [&](const CycleCells& cells, const Mechanism& m) {
@@ -454,6 +453,11 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     for (std::size_t k = 0; k < model.seeds().size(); ++k)
       fitted_seeds.push_back(fitted->apply(model.seeds()[k], k, fit.u));
     const analysis::CycleClock first = out.recording_clock;
+    const auto keep_first_alignment = [&] {
+      out.recording_clock = first;
+      out.realignment = 0.0;
+      fitted_cells = rec_cells;
+    };
     out.recording_clock = align_recording(input.recording, fitted_seeds, input.simulation_clock,
                                           settings.discarded_cycles, settings.frequency_range);
     // The nearer of the two starts a whole cycle apart: the cycles keep their numbers.
@@ -464,30 +468,28 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     // The split into training and held-out cycles is the first alignment's: a realignment that
     // loses one of its cycles at the recording's ends is not taken.
     if (!std::includes(fitted_cells.cycle.begin(), fitted_cells.cycle.end(), cycles.begin(),
-                       cycles.end())) {
-      out.recording_clock = first;
-      out.realignment = 0.0;
-      fitted_cells = rec_cells;
-    }
+                       cycles.end()))
+      keep_first_alignment();
     fit = fit_on(fitted_cells, *fitted);
     widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
       return fit_on(fitted_cells, m).u;
     });
+    const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
+    if (fit.low <= 0.0 && 0.0 <= fit.high) {
+      dismissed = {fitted->name(),         fitted->parameter(), fitted->unit(),
+                   fitted->reported(fit.u), std::min(lo, hi),    std::max(lo, hi),
+                   fitted->reported(0.0)};
+      keep_first_alignment();
+      return base;
+    }
     out.signature_reliability = fit.signature_reliability;
     out.signature_sd =
         std::abs(fitted->reported(fit.u + fit.signature_sd) - fitted->reported(fit.u));
     out.parameter = fitted->parameter();
     out.unit = fitted->unit();
     out.estimate = fitted->reported(fit.u);
-    const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     out.ci_low = std::min(lo, hi);
     out.ci_high = std::max(lo, hi);
-    if (fit.low <= 0.0 && 0.0 <= fit.high) {
-      dismissed = {fitted->name(), out.parameter,  out.unit,
-                   out.estimate,   out.ci_low,     out.ci_high,
-                   fitted->reported(0.0)};
-      return base;
-    }
     CellEstimate after = model.cells(fitted, fit.u);
     out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
                                      frame, fitted_cells, recording_estimate(fitted_cells),
@@ -498,14 +500,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   if (!dismissed.mechanism.empty()) {
     out.mechanism = "unexplained";
     chosen = nullptr;
-    out.recording_clock = first_clock;
-    out.realignment = 0.0;
-    fitted_cells = rec_cells;
-    out.parameter.clear();
-    out.unit.clear();
     out.first_estimate = nan;
-    out.signature_sd = 0.0;
-    out.signature_reliability = 1.0;
   }
   if (!chosen)
     out.estimate = out.ci_low = out.ci_high = nan;
