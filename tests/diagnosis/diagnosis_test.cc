@@ -282,9 +282,9 @@ TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
 
 // Poured runs whose packings spread like 100 Pa offsets and 14 % swing scales against the base
 // runs' 8 Pa: the candidate ranks first, but the jackknife over its 3 runs spreads its size
-// over today's model, and a fit whose CI holds today's model names nothing.  (Of 12 draws with
-// such runs explored, 2 were dismissed so, 6 fell short of half the excess chi^2 and 4 were
-// named.)
+// over today's model, and a fit whose CI holds today's model names nothing.  (Of 12 draws explored,
+// 4 each with offsets of 100, 200 and 400 Pa, 2 were dismissed so, 6 fell short of half the
+// excess chi^2 and 4 were named.)
 TEST(PouredDemMechanism, WhoseFitCannotExcludeTodaysModelIsNotNamed)
 {
   const Case c(5003);
