@@ -344,12 +344,21 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
                       {"before_Pa", t.before},
                       {"after_Pa", t.after}});
   const bool named = std::isfinite(d.estimate);
-  const nlohmann::json besides = d.besides.mechanism.empty()
-                                     ? nlohmann::json(nullptr)
-                                     : nlohmann::json{{"mechanism", d.besides.mechanism},
-                                                      {"lm", d.besides.lm},
-                                                      {"p_value", d.besides.p_value},
-                                                      {"step_estimate", d.besides.estimate}};
+  const nlohmann::json besides =
+      d.besides.mechanism.empty()
+          ? nlohmann::json(nullptr)
+          : nlohmann::json{
+                {"mechanism", d.besides.mechanism},
+                {"lm", d.besides.lm},
+                {"p_value", d.besides.p_value},
+                {"step_estimate", d.besides.step_estimate},
+                {"fitted", d.besides.fitted},
+                {"parameter", d.besides.parameter},
+                {"estimate", finite_or_null(d.besides.estimate)},
+                {"ci_low", finite_or_null(d.besides.ci_low)},
+                {"ci_high", finite_or_null(d.besides.ci_high)},
+                {"cosine", finite_or_null(d.besides.cosine)},
+                {"heldout_rmse_best_alone_Pa", finite_or_null(d.besides.heldout_rmse_best_alone)}};
   return {
       {"mismatch", d.mismatch},
       {"located", located},
@@ -462,6 +471,12 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
     md << "The signature's runs are " << 100.0 * d.signature_reliability
        << " % signal (the fit corrects for their noise), and their noise spreads the estimate by "
        << d.signature_sd << " " << d.unit << " (a jackknife over them; in the CI).\n\n";
+  if (d.besides.fitted)
+    md << "Besides it, fitted jointly (each given the other; signature cosine " << d.besides.cosine
+       << "): " << d.besides.mechanism << ", " << d.besides.parameter << " = " << d.besides.estimate
+       << " " << d.besides.unit << " (95 % CI " << d.besides.ci_low << " to " << d.besides.ci_high
+       << "). Without it the held-out RMSE would be " << d.besides.heldout_rmse_best_alone
+       << " Pa.\n\n";
   md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
      << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "
      << d.heldout_cycles_rmse_after << " Pa; held-out pad " << d.heldout_pad << " "

@@ -8,6 +8,7 @@ beltsim_plain_library(beltsim_diagnosis SOURCES
   diagnosis.cc
   distributions.cc
   global_test.cc
+  joint_fit.cc
   located_windows.cc
   mechanism.cc
   mechanism_fit.cc

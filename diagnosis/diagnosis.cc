@@ -3,6 +3,7 @@
 #include "diagnosis/alignment.h"
 #include "diagnosis/cycle_cells.h"
 #include "diagnosis/distributions.h"
+#include "diagnosis/joint_fit.h"
 #include "diagnosis/mechanism_fit.h"
 #include "diagnosis/noise_frame.h"
 #include "diagnosis/score_test.h"
@@ -13,7 +14,9 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 
 namespace beltsim::diagnosis {
 namespace {
@@ -410,20 +413,28 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     std::string mechanism, parameter, unit;
     double estimate = nan, low = nan, high = nan, today = nan;
   } dismissed;
+  // With a jointly fitted partner: the best alone, and the recording as that aligns it.
+  std::optional<std::pair<CycleCells, CellEstimate>> best_alone;
   const CellEstimate sim_after = chosen ? [&] {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
-    const auto fit_on = [&](const CycleCells& cells, const Mechanism& m) {
-      const CellEstimate rec_train = recording_estimate(
+    const auto training = [&](const CycleCells& cells) {
+      return recording_estimate(
           select_pads(select_cycles(cells, cycles.front(), train_end), train_pads));
-      return fit_mechanism(m, model, index, rec_train.mean,
-                           noise_frame(rec_train.variance, base, index, bins, train_shift));
+    };
+    // `given`: the simulation with a partner's fitted effect applied (the joint fit).
+    const auto fit_on = [&](const CycleCells& cells, const Mechanism& m,
+                            const SimulationModel& given) {
+      const CellEstimate rec_train = training(cells);
+      return fit_mechanism(
+          m, given, index, rec_train.mean,
+          noise_frame(rec_train.variance, given.base(), index, bins, train_shift));
     };
     const Mechanism* fitted = chosen->mechanism;
-    MechanismFit fit = fit_on(rec_cells, *fitted);
+    MechanismFit fit = fit_on(rec_cells, *fitted, model);
     // The contest's secant at the one-step estimate is the first refinement.
     if (chosen->refined) {
-      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library).u);
+      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library, model).u);
       out.refinements = 1;
     }
     // A linear response from one perturbed run (or a first-order operator) is biased at an
@@ -443,36 +454,36 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
         out.first_estimate = fitted->reported(fit.u);
       refinements.push_back(std::move(next));
       fitted = refinements.back().get();
-      fit = fit_on(rec_cells, *fitted);
+      fit = fit_on(rec_cells, *fitted, model);
       ++out.refinements;
     }
     // Step 1 put the recording's fundamental on the simulation's.  A mechanism that is
     // asymmetric in phase (hysteresis, creep, lag) moves the fundamental of both: align again on
     // the fitted simulation, and fit once more on the cells of that alignment.
-    std::vector<PadTraces> fitted_seeds;
-    for (std::size_t k = 0; k < model.seeds().size(); ++k)
-      fitted_seeds.push_back(fitted->apply(model.seeds()[k], k, fit.u));
     const analysis::CycleClock first = out.recording_clock;
     const auto keep_first_alignment = [&] {
       out.recording_clock = first;
       out.realignment = 0.0;
       fitted_cells = rec_cells;
     };
-    out.recording_clock = align_recording(input.recording, fitted_seeds, input.simulation_clock,
-                                          settings.discarded_cycles, settings.frequency_range);
-    // The nearer of the two starts a whole cycle apart: the cycles keep their numbers.
-    const double moved = (out.recording_clock.t_start - first.t_start) * first.frequency;
-    out.recording_clock.t_start -= std::round(moved) / out.recording_clock.frequency;
-    out.realignment = moved - std::round(moved);
-    fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
-    // The split into training and held-out cycles is the first alignment's: a realignment that
-    // loses one of its cycles at the recording's ends is not taken.
-    if (!std::includes(fitted_cells.cycle.begin(), fitted_cells.cycle.end(), cycles.begin(),
-                       cycles.end()))
-      keep_first_alignment();
-    fit = fit_on(fitted_cells, *fitted);
+    const auto realign = [&](const std::vector<PadTraces>& fitted_seeds) {
+      out.recording_clock = align_recording(input.recording, fitted_seeds, input.simulation_clock,
+                                            settings.discarded_cycles, settings.frequency_range);
+      // The nearer of the two starts a whole cycle apart: the cycles keep their numbers.
+      const double moved = (out.recording_clock.t_start - first.t_start) * first.frequency;
+      out.recording_clock.t_start -= std::round(moved) / out.recording_clock.frequency;
+      out.realignment = moved - std::round(moved);
+      fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
+      // The split into training and held-out cycles is the first alignment's: a realignment
+      // that loses one of its cycles at the recording's ends is not taken.
+      if (!std::includes(fitted_cells.cycle.begin(), fitted_cells.cycle.end(), cycles.begin(),
+                         cycles.end()))
+        keep_first_alignment();
+    };
+    realign(model.with(*fitted, fit.u).seeds());
+    fit = fit_on(fitted_cells, *fitted, model);
     widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
-      return fit_on(fitted_cells, m).u;
+      return fit_on(fitted_cells, m, model).u;
     });
     const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
     if (fit.low <= 0.0 && 0.0 <= fit.high) {
@@ -494,7 +505,57 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
                                      frame, fitted_cells, recording_estimate(fitted_cells),
                                      settings.alpha);
-    return after;
+    const auto partner = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
+      return c.mechanism->name() == out.besides.mechanism;
+    });
+    if (partner == candidates.end())
+      return after;
+    // The best was fitted as if alone, and absorbed some of its partner: fit both, each given
+    // the other, align again on the simulation with both (as for one) and fit once more.
+    // Neither is kept if its joint CI holds today's model.
+    const Mechanism& second = *partner->mechanism;
+    const auto fit_jointly_on = [&](const CycleCells& cells, double first_u) {
+      return fit_jointly(
+          *fitted, first_u, second, model,
+          [&](const Mechanism& m, const SimulationModel& given) {
+            return fit_on(cells, m, given);
+          },
+          [&](const Mechanism& m, const SimulationModel& given) {
+            const CellEstimate rec_train = training(cells);
+            const ProjectedFrame f =
+                noise_frame(rec_train.variance, given.base(), index, bins, train_shift);
+            return Eigen::VectorXd(projected_change(m, given, index, f, m.step()) / m.step());
+          });
+    };
+    const CycleCells alone_cells = fitted_cells;
+    const analysis::CycleClock alone_clock = out.recording_clock;
+    const double alone_realignment = out.realignment;
+    JointFit joint = fit_jointly_on(fitted_cells, fit.u);
+    realign(jointly_applied(*fitted, joint.first.u, second, joint.second.u, model).seeds());
+    joint = fit_jointly_on(fitted_cells, joint.first.u);
+    const auto holds_today = [](const MechanismFit& f) { return f.low <= 0.0 && 0.0 <= f.high; };
+    out.besides.cosine = joint.cosine;
+    if (holds_today(joint.first) || holds_today(joint.second)) {
+      fitted_cells = alone_cells;
+      out.recording_clock = alone_clock;
+      out.realignment = alone_realignment;
+      return after;
+    }
+    const auto interval = [](const Mechanism& m, const MechanismFit& f) {
+      const double lo = m.reported(f.low), hi = m.reported(f.high);
+      return std::pair{std::min(lo, hi), std::max(lo, hi)};
+    };
+    out.estimate = fitted->reported(joint.first.u);
+    std::tie(out.ci_low, out.ci_high) = interval(*fitted, joint.first);
+    out.signature_sd = std::abs(fitted->reported(joint.first.u + joint.first.signature_sd) -
+                                fitted->reported(joint.first.u));
+    out.besides.fitted = true;
+    out.besides.parameter = second.parameter();
+    out.besides.unit = second.unit();
+    out.besides.estimate = second.reported(joint.second.u);
+    std::tie(out.besides.ci_low, out.besides.ci_high) = interval(second, joint.second);
+    best_alone = {alone_cells, std::move(after)};
+    return jointly_applied(*fitted, joint.first.u, second, joint.second.u, model).base();
   }()
                                       : base;
   if (!dismissed.mechanism.empty()) {
@@ -505,30 +566,36 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   if (!chosen)
     out.estimate = out.ci_low = out.ci_high = nan;
 
-  // Before against the first alignment, after against the fitted one's.
-  const auto held_cycles = [&](const CycleCells& cells) {
-    return recording_estimate(select_cycles(cells, held_start, cycles.back() + 1));
+  // Before against the first alignment, after against the fitted one's: the held-out cycles of
+  // all pads, and the held-out pad's training cycles.
+  struct Heldout
+  {
+    double cycles = 0.0, pad = 0.0; // sums of squares [Pa^2]
   };
-  const double sq_before = squares(held_cycles(rec_cells).mean, base.mean, n_phase);
-  const double sq_after = squares(held_cycles(fitted_cells).mean, sim_after.mean, n_phase);
-  out.heldout_cycles_rmse_before = std::sqrt(sq_before / n_phase);
-  out.heldout_cycles_rmse_after = std::sqrt(sq_after / n_phase);
-  double pad_before = 0.0, pad_after = 0.0;
-  if (n_pads > 1) {
-    const std::vector<std::size_t> index = cell_index(n_pads, bins, {held_pad});
-    const auto held_pad_squares = [&](const CycleCells& cells, const CellEstimate& sim) {
+  const double n_held_cells = n_phase + (n_pads > 1 ? bins : 0);
+  const auto rmse = [&](const Heldout& h) { return std::sqrt((h.cycles + h.pad) / n_held_cells); };
+  const auto heldout = [&](const CycleCells& cells, const CellEstimate& sim) {
+    Heldout h;
+    h.cycles = squares(recording_estimate(select_cycles(cells, held_start, cycles.back() + 1)).mean,
+                       sim.mean, n_phase);
+    if (n_pads > 1) {
       const CellEstimate held = recording_estimate(
           select_pads(select_cycles(cells, cycles.front(), train_end), {held_pad}));
-      return squares(held.mean, pick(sim.mean, index), bins);
-    };
-    pad_before = held_pad_squares(rec_cells, base);
-    pad_after = held_pad_squares(fitted_cells, sim_after);
-    out.heldout_pad_rmse_before = std::sqrt(pad_before / bins);
-    out.heldout_pad_rmse_after = std::sqrt(pad_after / bins);
+      h.pad = squares(held.mean, pick(sim.mean, cell_index(n_pads, bins, {held_pad})), bins);
+    }
+    return h;
+  };
+  const Heldout before = heldout(rec_cells, base), after = heldout(fitted_cells, sim_after);
+  out.heldout_cycles_rmse_before = std::sqrt(before.cycles / n_phase);
+  out.heldout_cycles_rmse_after = std::sqrt(after.cycles / n_phase);
+  if (n_pads > 1) {
+    out.heldout_pad_rmse_before = std::sqrt(before.pad / bins);
+    out.heldout_pad_rmse_after = std::sqrt(after.pad / bins);
   }
-  const double n_held_cells = n_phase + (n_pads > 1 ? bins : 0);
-  out.heldout_rmse_before = std::sqrt((sq_before + pad_before) / n_held_cells);
-  out.heldout_rmse_after = std::sqrt((sq_after + pad_after) / n_held_cells);
+  out.heldout_rmse_before = rmse(before);
+  out.heldout_rmse_after = rmse(after);
+  if (best_alone)
+    out.besides.heldout_rmse_best_alone = rmse(heldout(best_alone->first, best_alone->second));
 
   // 7. The traces of the report, the recording as the final alignment places it.
   const CellEstimate rec_fitted = chosen ? recording_estimate(fitted_cells) : rec;
@@ -583,12 +650,21 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   100.0 * (out.heldout_rmse_after / out.heldout_rmse_before - 1.0));
   }
   out.sentence = buffer;
-  if (!out.besides.mechanism.empty()) {
+  const Besides& b = out.besides;
+  if (b.fitted) {
+    std::snprintf(buffer, sizeof buffer,
+                  " Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g), and "
+                  "fitted with it: %s = %.4g %s (95 %% CI %.4g to %.4g); without it the held-out "
+                  "RMSE would be %.1f Pa.",
+                  b.mechanism.c_str(), b.lm, b.p_value, b.parameter.c_str(), b.estimate,
+                  b.unit.c_str(), b.ci_low, b.ci_high, b.heldout_rmse_best_alone);
+    out.sentence += buffer;
+  } else if (!b.mechanism.empty()) {
     std::snprintf(buffer, sizeof buffer,
                   " Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g; "
-                  "one step from today's model: %.4g).",
-                  out.besides.mechanism.c_str(), out.besides.lm, out.besides.p_value,
-                  out.besides.estimate);
+                  "one step from today's model: %.4g), but a joint fit cannot exclude today's "
+                  "model for one of the two.",
+                  b.mechanism.c_str(), b.lm, b.p_value, b.step_estimate);
     out.sentence += buffer;
   }
   return out;

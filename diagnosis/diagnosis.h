@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,13 +63,22 @@ struct RankedMechanism
 };
 
 // A second mechanism besides the best (a sensor has several): its score test given the best,
-// with the best's signature projected out too.
+// with the best's signature projected out too, and the two fitted jointly.
 struct Besides
 {
   std::string mechanism; // empty: no other candidate is significant given the best
   double lm = 0.0;
-  double p_value = 1.0;  // Bonferroni over the other candidates
-  double estimate = 0.0; // one Gauss-Newton step, in the parameter's units
+  double p_value = 1.0;       // Bonferroni over the other candidates
+  double step_estimate = 0.0; // one Gauss-Newton step, in the parameter's units
+  // Fitted jointly with the best (each given the other), unless either one's CI then holds
+  // today's model; the best's estimate and CI in Diagnosis are then the joint fit's too.
+  bool fitted = false;
+  std::string parameter, unit;
+  static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+  double estimate = unset, ci_low = unset, ci_high = unset;
+  double cosine = unset; // of the two projected signatures, each given the other
+  // The held-out RMSE with the best alone (heldout_rmse_after has both) [Pa].
+  double heldout_rmse_best_alone = unset;
 };
 
 struct Inseparable

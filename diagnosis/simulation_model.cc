@@ -1,5 +1,7 @@
 #include "diagnosis/simulation_model.h"
 
+#include <stdexcept>
+
 namespace beltsim::diagnosis {
 
 SimulationModel::SimulationModel(std::vector<PadTraces> seeds, analysis::CycleClock clock, int bins)
@@ -7,18 +9,45 @@ SimulationModel::SimulationModel(std::vector<PadTraces> seeds, analysis::CycleCl
 {
 }
 
+PadTraces SimulationModel::trace(std::size_t seed, const Mechanism* mechanism, double u) const
+{
+  PadTraces t = mechanism ? mechanism->apply(seeds_[seed], seed, u) : seeds_[seed];
+  return after_ ? after_->apply(t, seed, after_u_) : t;
+}
+
 CellEstimate SimulationModel::cells(const Mechanism* mechanism, double u) const
 {
   std::vector<CycleCells> per_seed;
   for (std::size_t s = 0; s < seeds_.size(); ++s)
-    per_seed.push_back(
-        cycle_cells(mechanism ? mechanism->apply(seeds_[s], s, u) : seeds_[s], clock_, bins_));
+    per_seed.push_back(cycle_cells(trace(s, mechanism, u), clock_, bins_));
   return simulation_estimate(per_seed);
+}
+
+SimulationModel SimulationModel::with(const Mechanism& mechanism, double u) const
+{
+  std::vector<PadTraces> applied;
+  for (std::size_t s = 0; s < seeds_.size(); ++s)
+    applied.push_back(mechanism.apply(seeds_[s], s, u));
+  SimulationModel given(std::move(applied), clock_, bins_);
+  if (after_)
+    return given.followed_by(*after_, after_u_);
+  return given;
+}
+
+SimulationModel SimulationModel::followed_by(const Mechanism& mechanism, double u) const
+{
+  if (after_)
+    throw std::logic_error("SimulationModel::followed_by: one effect after the fitted one only");
+  SimulationModel given = *this;
+  given.after_ = &mechanism;
+  given.after_u_ = u;
+  given.base_ = given.cells(nullptr, 0.0);
+  return given;
 }
 
 std::vector<double> SimulationModel::seed_cells(std::size_t k) const
 {
-  return simulation_estimate({cycle_cells(seeds_.at(k), clock_, bins_)}).mean;
+  return simulation_estimate({cycle_cells(trace(k, nullptr, 0.0), clock_, bins_)}).mean;
 }
 
 } // namespace beltsim::diagnosis

@@ -18,13 +18,22 @@ public:
   // The cells of the seeds with `mechanism` at u applied (nullptr: as simulated).
   CellEstimate cells(const Mechanism* mechanism, double u) const;
   const CellEstimate& base() const { return base_; }
+  // The simulation given a fitted effect that acts before (`with`: on the seeds) or after
+  // (`followed_by`: on every trace a mechanism gives, a sensor's on the drive's) the mechanism
+  // that `cells` applies.  `mechanism` must outlive the model.
+  SimulationModel with(const Mechanism& mechanism, double u) const;
+  SimulationModel followed_by(const Mechanism& mechanism, double u) const;
   // The cells of seed k alone, as simulated.
   std::vector<double> seed_cells(std::size_t k) const;
   const std::vector<PadTraces>& seeds() const { return seeds_; }
   const analysis::CycleClock& clock() const { return clock_; }
 
 private:
+  PadTraces trace(std::size_t seed, const Mechanism* mechanism, double u) const;
+
   std::vector<PadTraces> seeds_;
+  const Mechanism* after_ = nullptr;
+  double after_u_ = 0.0;
   analysis::CycleClock clock_;
   int bins_;
   CellEstimate base_;

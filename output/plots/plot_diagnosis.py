@@ -19,6 +19,8 @@ def main(summary_path, png):
     with open(summary_path) as f:
         s = json.load(f)
     traces = s["traces"]
+    besides = s.get("besides") or {}
+    fitted = s["mechanism"] + (f" + {besides['mechanism']}" if besides.get("fitted") else "")
     bins = s["phase_bins"]
     z = np.array(s["z"][: len(traces) * bins]).reshape(len(traces), bins)
     fig, axes = plt.subplots(1 + len(traces), 1, figsize=(7, 2.2 * (1 + len(traces))))
@@ -32,7 +34,7 @@ def main(summary_path, png):
     for ax, t in zip(axes[1:], traces):
         ax.plot(t["phase"], t["recording_Pa"], "k.-", label="recording")
         ax.plot(t["phase"], t["before_Pa"], "C0--", label="simulation")
-        ax.plot(t["phase"], t["after_Pa"], "C3-", label=f"with {s['mechanism']}")
+        ax.plot(t["phase"], t["after_Pa"], "C3-", label=f"with {fitted}")
         ax.set_ylabel(f"{t['pad']} [Pa]")
         ax.set_xlabel("phase [cycles]")
     axes[1].legend(fontsize=7)

@@ -3,7 +3,7 @@
 // top-1 with a CI covering the truth; a null control reports `none` in at least 19 of 20 noise
 // draws; an effect at half its detection limit is `none`; an effect outside the library is
 // `unexplained`; two confounded mechanisms are `not_separable`; of two effects at once, the
-// second is found besides the first.
+// second is found besides the first and both are fitted jointly.
 
 #include "diagnosis/dem_mechanism.h"
 #include "diagnosis/diagnosis.h"
@@ -364,7 +364,11 @@ TEST(ContestedDemMechanism, ARaceTheLibraryStepLosesIsWonWithRunsAtTheEstimate)
   EXPECT_EQ(refined, d.refinements); // the fit reuses the contest's runs
   EXPECT_LE(d.ci_low, truth);
   EXPECT_GE(d.ci_high, truth);
-  EXPECT_LT(d.heldout_rmse_after, first.heldout_rmse_after);
+  // Than the misattribution alone (without runs it finds the rolling resistance besides the
+  // gain, and the pair fits the held-out data about as well: 25.2 Pa against 25.6).
+  ASSERT_TRUE(first.besides.fitted);
+  EXPECT_EQ(first.besides.mechanism, "rolling_resistance");
+  EXPECT_LT(d.heldout_rmse_after, first.besides.heldout_rmse_best_alone);
 }
 
 // Hysteresis (an over-read while unloading) moves a pad's fundamental later, and with it the
@@ -393,11 +397,18 @@ TEST(Realignment, PutsAnAsymmetricMechanismsRecordingBackOnTheRigsClock)
 }
 
 // Two effects at once, as a real rig has them: a 1 % under-travel and a 6 % over-read while
-// unloading, each concealed at a 12.5 % rise of the RMSE.  The stronger is named and fitted, and
-// the other is found besides it, in what the fitted one leaves.
-TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirst)
+// unloading, each concealed at a 12.5 % rise of the RMSE.  The stronger is named, the other is
+// found besides it, in what the fitted one leaves, and the two are fitted jointly: both
+// estimates are unbiased, and the pair fits the held-out data better than the first alone.
+// Measured over these 12 draws: held-out RMSE 26.2 Pa with both against 33.9 with the first
+// alone (mean); errors +0.0001 m (SD 0.0002) and +0.0004 (SD 0.018); the CIs cover the truth in
+// 11 and 9 of 12 (docs/diagnosis.md: the hysteresis operator's own error is not in its CI).
+TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirstAndBothAreSizedJointly)
 {
-  for (std::uint64_t draw = 0; draw < 3; ++draw) {
+  constexpr int draws = 12;
+  std::vector<double> travel_error, hysteresis_error;
+  int travel_covered = 0, hysteresis_covered = 0;
+  for (std::uint64_t draw = 0; draw < draws; ++draw) {
     const Case c(101 + draw);
     const auto under_travel = generator(c.rig, MechanismKind::rig_compliance);
     const auto hysteresis = generator(c.rig, MechanismKind::sensor_hysteresis);
@@ -411,8 +422,31 @@ TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirst)
     EXPECT_EQ(d.mechanism, "rig_compliance");
     EXPECT_EQ(d.besides.mechanism, "sensor_hysteresis");
     EXPECT_LT(d.besides.p_value, 0.01);
-    EXPECT_GT(d.besides.estimate, 0.0);
+    EXPECT_GT(d.besides.step_estimate, 0.0);
+    ASSERT_TRUE(d.besides.fitted);
+    const double travel = under_travel->reported(u), over_read = hysteresis->reported(h);
+    std::printf("draw %d: rig/stroke %.5f (%.5f to %.5f, truth %.5f), hysteresis %.4f (%.4f to "
+                "%.4f, truth %.4f), cosine %.2f; held-out RMSE %.1f, first alone %.1f, both "
+                "%.1f Pa\n",
+                static_cast<int>(draw), d.estimate, d.ci_low, d.ci_high, travel, d.besides.estimate,
+                d.besides.ci_low, d.besides.ci_high, over_read, d.besides.cosine,
+                d.heldout_rmse_before, d.besides.heldout_rmse_best_alone, d.heldout_rmse_after);
+    travel_error.push_back(d.estimate - travel);
+    hysteresis_error.push_back(d.besides.estimate - over_read);
+    travel_covered += d.ci_low <= travel && travel <= d.ci_high;
+    hysteresis_covered += d.besides.ci_low <= over_read && over_read <= d.besides.ci_high;
+    EXPECT_LT(d.heldout_rmse_after, d.besides.heldout_rmse_best_alone);
   }
+  // Unbiased: each mean error within 3 standard errors of 0, from the draws' own spread.
+  for (const auto* e : {&travel_error, &hysteresis_error}) {
+    const auto [mean, sd] = mean_and_sd(*e);
+    std::printf("mean error %.3g, SD %.3g\n", mean, sd);
+    EXPECT_LT(std::abs(mean), 3.0 * sd / std::sqrt(static_cast<double>(draws)));
+  }
+  // A calibrated 95 % CI covers 10 or more of 12 with probability 0.98.
+  std::printf("CI covers: stroke %d, hysteresis %d of %d\n", travel_covered, hysteresis_covered,
+              draws);
+  EXPECT_GE(travel_covered, 10);
 }
 
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
