@@ -442,10 +442,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     // again while the estimate leaves the secant's runs (the refinement says when it is there).
     for (int pass = out.refinements; input.refine && pass < settings.refinements; ++pass) {
       // A DEM mechanism's signature, and every refinement, is the secant through runs at its
-      // step: within a tenth of that step of the estimate, they are at the estimate already.
-      const bool secant = pass > 0 || needs_simulation(fitted->kind());
-      if (fit.u == 0.0 ||
-          (secant && std::abs(fit.u - fitted->step()) < 0.1 * std::abs(fitted->step())))
+      // step; the rig's under-travel a first-order operator.
+      if (!worth_refining(fit, *fitted, pass > 0 || needs_simulation(fitted->kind())))
         break;
       std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));
       if (!next)

@@ -177,6 +177,16 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   return fit;
 }
 
+bool worth_refining(const MechanismFit& fit, const Mechanism& m, bool secant)
+{
+  if (fit.u == 0.0)
+    return false;
+  if (!secant)
+    return true;
+  const double se = (fit.high - fit.low) / (2.0 * 1.959963984540054);
+  return std::abs(fit.u - m.step()) >= std::max(0.1 * std::abs(m.step()), se);
+}
+
 void widen_for_signature_noise(MechanismFit& fit, const Mechanism& m,
                                const std::function<double(const Mechanism&)>& refit)
 {
