@@ -443,6 +443,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     for (int pass = out.refinements; input.refine && pass < settings.refinements; ++pass) {
       // A DEM mechanism's signature, and every refinement, is the secant through runs at its
       // step; the rig's under-travel a first-order operator.
+      signature_spread(fit, *fitted, [&](const Mechanism& m) {
+        return fit_on(rec_cells, m, model).u;
+      });
       if (!worth_refining(fit, *fitted, pass > 0 || needs_simulation(fitted->kind())))
         break;
       std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));

@@ -46,14 +46,63 @@ struct CycleShape
            b[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi);
     return s;
   }
-  bool falling(double phi) const
+  double slope(double phi) const // d swing / d phi, up to 2 pi
   {
     double d = 0.0;
     for (int h = 1; h <= harmonics; ++h)
       d += h * (-a[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi) +
                 b[h - 1] * std::cos(2.0 * std::numbers::pi * h * phi));
-    return d < 0.0;
+    return d;
   }
+};
+
+// Where a pad's cycle unloads, and how far: on each falling branch of the cycle shape, from the
+// turning point at its top (0) to the one at its bottom (1); -1 while it loads.  Tabulated at
+// `points` phases.
+class UnloadingShare
+{
+public:
+  static constexpr int points = 720;
+
+  explicit UnloadingShare(const CycleShape& shape) : share_(points, -1.0)
+  {
+    std::vector<double> value(points);
+    std::vector<bool> falling(points);
+    for (int k = 0; k < points; ++k) {
+      const double phi = (k + 0.5) / points;
+      value[k] = shape.swing(phi);
+      falling[k] = shape.slope(phi) < 0.0;
+    }
+    // Walk each falling branch from the loading sample before it (a cycle that only falls or
+    // only loads has no turning point: nothing to share out).
+    const auto at = [&](int k) { return ((k % points) + points) % points; };
+    for (int start = 0; start < points; ++start) {
+      if (!falling[start] || falling[at(start - 1)])
+        continue;
+      int end = start;
+      while (falling[at(end + 1)] && at(end + 1) != start)
+        ++end;
+      const double top = value[at(start - 1)], bottom = value[at(end)];
+      for (int k = start; k <= end; ++k)
+        share_[at(k)] =
+            top > bottom ? std::clamp((top - value[at(k)]) / (top - bottom), 0.0, 1.0) : 0.0;
+    }
+  }
+
+  double operator()(double phi) const
+  {
+    // Linear between the two nearest points on one branch, else the nearer one.
+    const double x = phi * points - 0.5;
+    const int k = static_cast<int>(std::floor(x));
+    const double w = x - k;
+    const double a = share_[((k % points) + points) % points], b = share_[(k + 1) % points];
+    if (a >= 0.0 && b >= 0.0)
+      return (1.0 - w) * a + w * b;
+    return w < 0.5 ? a : b;
+  }
+
+private:
+  std::vector<double> share_;
 };
 
 // The common frame of the operators: each sample of each pad mapped by `map(pad, i)`.
@@ -209,13 +258,17 @@ public:
   }
 
 private:
-  // p' = p (1 + u) while the pad unloads (its cycle shape falls), p while it loads.
+  // A closed loop, as a sensor's is (its reading cannot jump where the load turns): while the
+  // pad unloads, p' = p (1 + 4 u s (1 - s)), s the share of the falling branch gone (0 at its
+  // top, 1 at its bottom); p while it loads.  u is the over-read at mid-unloading.
   PadTraces hysteresis(const PadTraces& pads, double u) const
   {
-    const std::vector<CycleShape> shapes = cycle_shapes(pads);
+    std::vector<UnloadingShare> shares;
+    for (const CycleShape& shape : cycle_shapes(pads))
+      shares.emplace_back(shape);
     return map_samples(pads, [&](auto p, auto i) {
-      const bool unloading = shapes[p].falling(c_.clock.phase(pads[p].time[i]));
-      return pads[p].value[i] * (1.0 + (unloading ? u : 0.0));
+      const double s = shares[p](c_.clock.phase(pads[p].time[i]));
+      return pads[p].value[i] * (1.0 + (s >= 0.0 ? 4.0 * u * s * (1.0 - s) : 0.0));
     });
   }
 

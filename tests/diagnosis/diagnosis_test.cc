@@ -396,13 +396,13 @@ TEST(Realignment, PutsAnAsymmetricMechanismsRecordingBackOnTheRigsClock)
   EXPECT_GE(d.ci_high, gen->reported(u));
 }
 
-// Two effects at once, as a real rig has them: a 1 % under-travel and a 6 % over-read while
-// unloading, each concealed at a 12.5 % rise of the RMSE.  The stronger is named, the other is
-// found besides it, in what the fitted one leaves, and the two are fitted jointly: both
-// estimates are unbiased, and the pair fits the held-out data better than the first alone.
-// Measured over these 12 draws: held-out RMSE 26.2 Pa with both against 33.9 with the first
-// alone (mean); errors +0.0001 m (SD 0.0002) and +0.0004 (SD 0.018); the CIs cover the truth in
-// 11 and 9 of 12 (docs/diagnosis.md: the hysteresis operator's own error is not in its CI).
+// Two effects at once, as a real rig has them: a 1 % under-travel and an 8-12 % over-read at
+// mid-unloading, each concealed at a 12.5 % rise of the RMSE.  The stronger is named, the other
+// is found besides it, in what the fitted one leaves, and the two are fitted jointly: both
+// estimates are unbiased, both CIs calibrated, and the pair fits the held-out data better than
+// the first alone.  Measured over these 12 draws: held-out RMSE 25.7 Pa with both against 33.8
+// with the first alone (mean); errors +0.00009 m (SD 0.00013) and +0.0004 (SD 0.018); the CIs
+// cover the truth in 12 and 11 of 12.
 TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirstAndBothAreSizedJointly)
 {
   constexpr int draws = 12;
@@ -447,6 +447,7 @@ TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirstAndBothAreSizedJointly)
   std::printf("CI covers: stroke %d, hysteresis %d of %d\n", travel_covered, hysteresis_covered,
               draws);
   EXPECT_GE(travel_covered, 10);
+  EXPECT_GE(hysteresis_covered, 10);
 }
 
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)

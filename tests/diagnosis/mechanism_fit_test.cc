@@ -37,9 +37,15 @@ TEST(WorthRefining, OnlyBeyondATenthOfTheStepAndTheEstimatesOwnStandardError)
   EXPECT_FALSE(worth_refining(fit_at(0.21, 0.001), m, true));
   EXPECT_TRUE(worth_refining(fit_at(0.23, 0.001), m, true));
   EXPECT_TRUE(worth_refining(fit_at(0.17, 0.001), m, true));
-  // The rolling resistance of the cheap DEM case: 0.021 from the runs, standard error ~0.1.
-  EXPECT_FALSE(worth_refining(fit_at(0.221, 0.1), m, true));
+  // Noisy estimates: beyond the tenth of a step, their standard error decides.
+  EXPECT_FALSE(worth_refining(fit_at(0.25, 0.1), m, true));
   EXPECT_TRUE(worth_refining(fit_at(0.45, 0.1), m, true));
+  // The rolling resistance of the cheap DEM case: 0.021 from the runs, chi^2's standard error
+  // 0.01, its three runs' jackknife 0.08 (in quadrature: 0.081).
+  MechanismFit rolling = fit_at(0.221, 0.01);
+  EXPECT_TRUE(worth_refining(rolling, m, true));
+  rolling.signature_sd = 0.08;
+  EXPECT_FALSE(worth_refining(rolling, m, true));
   // A first-order operator is biased by u itself; u = 0 is today's model.
   EXPECT_TRUE(worth_refining(fit_at(0.201, 0.1), m, false));
   EXPECT_FALSE(worth_refining(fit_at(0.0, 0.1), m, false));

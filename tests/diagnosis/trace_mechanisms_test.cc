@@ -65,10 +65,20 @@ TEST(TraceMechanisms, FollowTheirFormulas)
   const double cap = sat->reported(0.1);
   EXPECT_NEAR(sat->apply(p, 0, 0.1)[0].value[100], cap, 1e-9);
   EXPECT_NEAR(sat->apply(p, 0, 0.1)[0].value[300], p[0].value[300], 1e-9);
-  // Hysteresis: +5 % while unloading (phase 0.5, falling), nothing while loading (phase 0).
+  // Hysteresis, a closed loop: on the sine the share s of the falling branch (phase 0.25 to
+  // 0.75) is (1 - sin 2 pi phase) / 2, so the over-read 4 u s (1 - s) = u cos^2(2 pi phase):
+  // u at mid-unloading (phase 0.5), u / 2 at phase 0.375 and 0.625, nothing at the turning
+  // points and while loading (phase 0).  The shape comes from 50-bin means, whose amplitude is
+  // 0.07 % below the sine's: the share is off by 3e-4 at most, the over-read by 0.05 Pa.
   const auto hys = make(MechanismKind::sensor_hysteresis);
-  EXPECT_NEAR(hys->apply(p, 0, 0.05)[0].value[200], 1.05 * p[0].value[200], 1e-9);
-  EXPECT_NEAR(hys->apply(p, 0, 0.05)[0].value[1], p[0].value[1], 1e-9);
+  const PadTraces h = hys->apply(p, 0, 0.05);
+  for (int i : {150, 200, 250, 375, 1, 100, 300, 700}) {
+    const double phase = clock.phase(p[0].time[i]), c = std::cos(2.0 * std::numbers::pi * phase);
+    const double unloading = phase > 0.25 && phase < 0.75 ? 0.05 * c * c : 0.0;
+    EXPECT_NEAR(h[0].value[i], p[0].value[i] * (1.0 + unloading), 0.1) << "phase " << phase;
+  }
+  // Closed: no jump where the load turns.
+  EXPECT_NEAR(h[0].value[101] - h[0].value[99], p[0].value[101] - p[0].value[99], 0.1);
   // Under-travel of 20 %: the swing about the mean shrinks by 20 % (the 50-bin trace is
   // interpolated, 0.1 % off the sine).
   const auto rig = make(MechanismKind::rig_compliance);
