@@ -442,11 +442,10 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     // again while the estimate leaves the secant's runs (the refinement says when it is there).
     for (int pass = out.refinements; input.refine && pass < settings.refinements; ++pass) {
       // A DEM mechanism's signature, and every refinement, is the secant through runs at its
-      // step; the rig's under-travel a first-order operator.
-      signature_spread(fit, *fitted, [&](const Mechanism& m) {
-        return fit_on(rec_cells, m, model).u;
-      });
-      if (!worth_refining(fit, *fitted, pass > 0 || needs_simulation(fitted->kind())))
+      // step: within a tenth of that step of the estimate, they are at the estimate already.
+      const bool secant = pass > 0 || needs_simulation(fitted->kind());
+      if (fit.u == 0.0 ||
+          (secant && std::abs(fit.u - fitted->step()) < 0.1 * std::abs(fitted->step())))
         break;
       std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));
       if (!next)

@@ -177,21 +177,10 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   return fit;
 }
 
-bool worth_refining(const MechanismFit& fit, const Mechanism& m, bool secant)
-{
-  if (fit.u == 0.0)
-    return false;
-  if (!secant)
-    return true;
-  const double se = std::hypot((fit.high - fit.low) / (2.0 * 1.959963984540054), fit.signature_sd);
-  return std::abs(fit.u - m.step()) >= std::max(0.1 * std::abs(m.step()), se);
-}
-
-void signature_spread(MechanismFit& fit, const Mechanism& m,
-                      const std::function<double(const Mechanism&)>& refit)
+void widen_for_signature_noise(MechanismFit& fit, const Mechanism& m,
+                               const std::function<double(const Mechanism&)>& refit)
 {
   const std::vector<std::size_t> seeds = m.signature_seeds();
-  fit.signature_sd = 0.0;
   if (seeds.size() < 2)
     return;
   std::vector<double> u;
@@ -203,15 +192,6 @@ void signature_spread(MechanismFit& fit, const Mechanism& m,
   for (double x : u)
     sq += (x - mean) * (x - mean);
   fit.signature_sd = std::sqrt((n - 1.0) / n * sq);
-}
-
-void widen_for_signature_noise(MechanismFit& fit, const Mechanism& m,
-                               const std::function<double(const Mechanism&)>& refit)
-{
-  signature_spread(fit, m, refit);
-  if (fit.signature_sd == 0.0)
-    return;
-  const double n = static_cast<double>(m.signature_seeds().size());
   const double half = t_two_sided_quantile(0.05, n - 1.0) * fit.signature_sd;
   fit.low = std::max(m.lower(), fit.u - std::hypot(fit.u - fit.low, half));
   fit.high = std::min(m.upper(), fit.u + std::hypot(fit.high - fit.u, half));

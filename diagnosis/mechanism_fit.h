@@ -82,21 +82,9 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
 
 // A signature from perturbed runs (Mechanism::signature_runs() of at least 2) carries their
 // noise, which chi^2(u) does not see.  Its share of the estimate's spread is the jackknife over
-// the runs (`refit` gives the estimate with a mechanism): signature_spread sets
-// fit.signature_sd (0 for an exact operator), and widen_for_signature_noise also moves each end
-// of the interval out by its Student t (runs - 1) 95 % quantile, in quadrature with chi^2's
-// half-width.
-void signature_spread(MechanismFit& fit, const Mechanism& m,
-                      const std::function<double(const Mechanism&)>& refit);
+// the runs (`refit` gives the estimate with a mechanism), and each end of the interval moves out
+// by its Student t (runs - 1) 95 % quantile, in quadrature with chi^2's half-width.
 void widen_for_signature_noise(MechanismFit& fit, const Mechanism& m,
                                const std::function<double(const Mechanism&)>& refit);
-
-// Whether runs at the estimate could improve the fit.  A secant through runs at m.step() is
-// exact there: runs at an estimate within a tenth of that step, or within the estimate's own
-// standard error of it (chi^2's, from the interval before widening, in quadrature with
-// fit.signature_sd), would differ from the secant by less than the estimate's noise, and only
-// walk it along a flat response.  A first-order operator (not a secant) is biased by u itself:
-// worth it unless u = 0.
-bool worth_refining(const MechanismFit& fit, const Mechanism& m, bool secant);
 
 } // namespace beltsim::diagnosis

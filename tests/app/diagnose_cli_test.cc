@@ -136,6 +136,7 @@ TEST(DiagnoseCommand, NamesAndSizesARollingResistanceInDemRecordings)
   EXPECT_EQ(d["parameter"], "material/rolling friction");
   EXPECT_LE(d["ci_low"].get<double>(), 0.88) << d["sentence"];
   EXPECT_GE(d["ci_high"].get<double>(), 0.88) << d["sentence"];
+  EXPECT_GE(d["refinements"].get<int>(), 1);
   // 6 base runs, 3 per DEM candidate, 3 per refinement (no contest: the end wall scores below
   // half of rolling resistance).
   EXPECT_EQ(d["simulations"].get<int>(), 12 + 3 * d["refinements"].get<int>());
