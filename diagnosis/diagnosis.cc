@@ -485,22 +485,27 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
       return fit_on(fitted_cells, m, model).u;
     });
-    const double lo = fitted->reported(fit.low), hi = fitted->reported(fit.high);
-    if (fit.low <= 0.0 && 0.0 <= fit.high) {
-      dismissed = {fitted->name(),         fitted->parameter(), fitted->unit(),
-                   fitted->reported(fit.u), std::min(lo, hi),    std::max(lo, hi),
-                   fitted->reported(0.0)};
+    const auto holds_today = [](const MechanismFit& f) { return f.low <= 0.0 && 0.0 <= f.high; };
+    const auto interval = [](const Mechanism& m, const MechanismFit& f) {
+      const double lo = m.reported(f.low), hi = m.reported(f.high);
+      return std::pair{std::min(lo, hi), std::max(lo, hi)};
+    };
+    if (holds_today(fit)) {
+      const auto [lo, hi] = interval(*fitted, fit);
+      dismissed = {fitted->name(), fitted->parameter(),     fitted->unit(), fitted->reported(fit.u),
+                   lo,             hi,                      fitted->reported(0.0)};
       keep_first_alignment();
       return base;
     }
+    const auto report = [&](const MechanismFit& f) {
+      out.estimate = fitted->reported(f.u);
+      std::tie(out.ci_low, out.ci_high) = interval(*fitted, f);
+      out.signature_sd = std::abs(fitted->reported(f.u + f.signature_sd) - fitted->reported(f.u));
+    };
+    report(fit);
     out.signature_reliability = fit.signature_reliability;
-    out.signature_sd =
-        std::abs(fitted->reported(fit.u + fit.signature_sd) - fitted->reported(fit.u));
     out.parameter = fitted->parameter();
     out.unit = fitted->unit();
-    out.estimate = fitted->reported(fit.u);
-    out.ci_low = std::min(lo, hi);
-    out.ci_high = std::max(lo, hi);
     CellEstimate after = model.cells(fitted, fit.u);
     out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
                                      frame, fitted_cells, recording_estimate(fitted_cells),
@@ -533,7 +538,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     JointFit joint = fit_jointly_on(fitted_cells, fit.u);
     realign(jointly_applied(*fitted, joint.first.u, second, joint.second.u, model).seeds());
     joint = fit_jointly_on(fitted_cells, joint.first.u);
-    const auto holds_today = [](const MechanismFit& f) { return f.low <= 0.0 && 0.0 <= f.high; };
     out.besides.cosine = joint.cosine;
     if (holds_today(joint.first) || holds_today(joint.second)) {
       fitted_cells = alone_cells;
@@ -541,14 +545,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       out.realignment = alone_realignment;
       return after;
     }
-    const auto interval = [](const Mechanism& m, const MechanismFit& f) {
-      const double lo = m.reported(f.low), hi = m.reported(f.high);
-      return std::pair{std::min(lo, hi), std::max(lo, hi)};
-    };
-    out.estimate = fitted->reported(joint.first.u);
-    std::tie(out.ci_low, out.ci_high) = interval(*fitted, joint.first);
-    out.signature_sd = std::abs(fitted->reported(joint.first.u + joint.first.signature_sd) -
-                                fitted->reported(joint.first.u));
+    report(joint.first);
     out.besides.fitted = true;
     out.besides.parameter = second.parameter();
     out.besides.unit = second.unit();
