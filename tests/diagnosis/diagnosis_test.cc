@@ -235,6 +235,62 @@ TEST(PouredDemMechanism, IsSizedWithoutAttenuationAndItsCiHoldsTheRunsNoise)
   EXPECT_NEAR(error, 0.0, 0.0105);
 }
 
+// A DEM response that also raises every pad (a second harmonic of 30 Pa and 12 Pa of level per
+// step) and flattens (as w - 0.15 w^2, truth w = 2), and a 5 % sensor gain error besides it, as
+// a real rig has both.  Fitted as if alone, the DEM mechanism takes some of the gain's level
+// too; refined with runs at its estimates, then fitted jointly with the gain, both are sized.
+// Measured: 0.5014 (CI 0.4616-0.5411) and gain 1.045 (1.028-1.061); held-out RMSE 37.4 Pa with
+// the DEM mechanism alone, 24.7 with both.
+TEST(RefinedDemMechanism, WithAGainBesidesItBothAreSized)
+{
+  const Case c(909);
+  const auto effect = [](double w) { return w - 0.15 * w * w; };
+  const auto respond = [](PadTraces traces, const analysis::CycleClock& clock, double e) {
+    traces = with_shape_change(std::move(traces), clock, e);
+    for (analysis::Series& s : traces)
+      for (double& v : s.value)
+        v += 12.0 * e;
+    return traces;
+  };
+  const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
+  const auto runs_at = [&](double w) {
+    std::vector<PadTraces> out;
+    for (const PadTraces& seed : c.sim)
+      out.push_back(respond(seed, c.rig.simulation_clock(), effect(w)));
+    return out;
+  };
+  const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
+  const auto gain = generator(c.rig, MechanismKind::sensor_gain);
+  const double w_truth = 2.0, truth = 0.3 + w_truth * step.step, gain_truth = 1.05;
+  std::mt19937_64 rng(1010);
+  const PadTraces recording = c.rig.recording(rng, [&](PadTraces p) {
+    return gain->apply(respond(std::move(p), c.rig.recording_clock(), effect(w_truth)), 0, 0.05);
+  });
+  DiagnosisInput in{c.rig.pads, recording, c.sim, c.rig.simulation_clock(), {}, {}};
+  for (const auto& m : c.library)
+    in.mechanisms.push_back(m.get());
+  in.mechanisms.push_back(&rolling);
+  in.refine = [&](const Mechanism& chosen, double value) -> std::unique_ptr<Mechanism> {
+    if (chosen.kind() != MechanismKind::rolling_resistance)
+      return nullptr;
+    DemPerturbation at = step;
+    at.step = value - 0.3;
+    return std::make_unique<DemMechanism>(at, 0.3, c.sim, runs_at(at.step / step.step));
+  };
+  const Diagnosis d = diagnose(in, DiagnosisSettings{});
+  SCOPED_TRACE(d.sentence);
+  std::printf("%s\n", d.sentence.c_str());
+  ASSERT_EQ(d.mechanism, "rolling_resistance");
+  EXPECT_GE(d.refinements, 1);
+  EXPECT_LE(d.ci_low, truth);
+  EXPECT_GE(d.ci_high, truth);
+  ASSERT_EQ(d.besides.mechanism, "sensor_gain");
+  ASSERT_TRUE(d.besides.fitted);
+  EXPECT_LE(d.besides.ci_low, gain_truth);
+  EXPECT_GE(d.besides.ci_high, gain_truth);
+  EXPECT_LT(d.heldout_rmse_after, d.besides.heldout_rmse_best_alone);
+}
+
 // A DEM mechanism whose response is not linear: the change of the cycle's shape grows as
 // w + w^2 / 4 with the parameter's change w (in library steps).  Its perturbed run at one step
 // says 1.25 per step, so the linear fit overestimates a truth of w = 2 (effect 3) at w = 2.4;
