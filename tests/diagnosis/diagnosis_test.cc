@@ -47,6 +47,17 @@ struct Case
       library.push_back(make_trace_mechanism(k, context));
   }
 
+  // A perturbed run of every seed (the same packings, common random numbers): the seed's
+  // traces through `change(traces, clock)`.
+  template <class Change>
+  std::vector<PadTraces> runs(Change change) const
+  {
+    std::vector<PadTraces> out;
+    for (const PadTraces& seed : sim)
+      out.push_back(change(seed, rig.simulation_clock()));
+    return out;
+  }
+
   Diagnosis run(const PadTraces& recording, const std::vector<const Mechanism*>& extra = {}) const
   {
     DiagnosisInput in{rig.pads, recording, sim, rig.simulation_clock(), {}, {}};
@@ -172,11 +183,10 @@ double concealed_steps(const SyntheticRig& rig)
 TEST(ConcealedDemMechanism, IsNamedTopOneWithACiCoveringTheTruth)
 {
   const Case c(909);
-  std::vector<PadTraces> perturbed;
-  for (const PadTraces& seed : c.sim)
-    perturbed.push_back(with_shape_change(seed, c.rig.simulation_clock(), 1.0));
   const DemMechanism rolling(dem_perturbation(MechanismKind::rolling_resistance), 0.3, c.sim,
-                             perturbed);
+                             c.runs([](const PadTraces& seed, const auto& clock) {
+                               return with_shape_change(seed, clock, 1.0);
+                             }));
   const double w = concealed_steps(c.rig), truth = 0.3 + w * 0.1;
   const Diagnosis d = c.run(shape_changed_recording(c.rig, w), {&rolling});
   SCOPED_TRACE(d.sentence);
@@ -254,10 +264,8 @@ TEST(RefinedDemMechanism, WithAGainBesidesItBothAreSized)
   };
   const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
   const auto runs_at = [&](double w) {
-    std::vector<PadTraces> out;
-    for (const PadTraces& seed : c.sim)
-      out.push_back(respond(seed, c.rig.simulation_clock(), effect(w)));
-    return out;
+    return c.runs(
+        [&](const PadTraces& seed, const auto& clock) { return respond(seed, clock, effect(w)); });
   };
   const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
   const auto gain = generator(c.rig, MechanismKind::sensor_gain);
@@ -302,10 +310,9 @@ TEST(RefinedDemMechanism, RunsAtTheEstimateRemoveMostOfTheLinearBias)
   const auto effect = [](double w) { return w + 0.25 * w * w; };
   const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
   const auto runs_at = [&](double w) {
-    std::vector<PadTraces> out;
-    for (const PadTraces& seed : c.sim)
-      out.push_back(with_shape_change(seed, c.rig.simulation_clock(), effect(w)));
-    return out;
+    return c.runs([&](const PadTraces& seed, const auto& clock) {
+      return with_shape_change(seed, clock, effect(w));
+    });
   };
   const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
   const double w_truth = 2.0, truth = 0.3 + w_truth * step.step;
@@ -381,10 +388,8 @@ TEST(ContestedDemMechanism, ARaceTheLibraryStepLosesIsWonWithRunsAtTheEstimate)
   };
   const DemPerturbation step = dem_perturbation(MechanismKind::rolling_resistance);
   const auto runs_at = [&](double w) {
-    std::vector<PadTraces> out;
-    for (const PadTraces& seed : c.sim)
-      out.push_back(response(seed, c.rig.simulation_clock(), w));
-    return out;
+    return c.runs(
+        [&](const PadTraces& seed, const auto& clock) { return response(seed, clock, w); });
   };
   const DemMechanism rolling(step, 0.3, c.sim, runs_at(1.0));
   const double w_truth = 2.5, truth = 0.3 + w_truth * step.step;
