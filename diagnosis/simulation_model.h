@@ -25,6 +25,7 @@ public:
   SimulationModel followed_by(const Mechanism& mechanism, double u) const;
   // The cells of seed k alone, as simulated.
   std::vector<double> seed_cells(std::size_t k) const;
+  // Without the effect of `followed_by`, which only cells and seed_cells apply.
   const std::vector<PadTraces>& seeds() const { return seeds_; }
   const analysis::CycleClock& clock() const { return clock_; }
 
