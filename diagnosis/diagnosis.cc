@@ -418,17 +418,17 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   const CellEstimate sim_after = chosen ? [&] {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
-    const auto training = [&](const CycleCells& cells) {
-      return recording_estimate(
+    // The training cells of the recording as `cells` aligns it, and their noise frame against
+    // `given`: the simulation, or it with a partner's fitted effect applied (the joint fit).
+    const auto training = [&](const CycleCells& cells, const SimulationModel& given) {
+      const CellEstimate rec = recording_estimate(
           select_pads(select_cycles(cells, cycles.front(), train_end), train_pads));
+      return std::pair{rec.mean, noise_frame(rec.variance, given.base(), index, bins, train_shift)};
     };
-    // `given`: the simulation with a partner's fitted effect applied (the joint fit).
     const auto fit_on = [&](const CycleCells& cells, const Mechanism& m,
                             const SimulationModel& given) {
-      const CellEstimate rec_train = training(cells);
-      return fit_mechanism(
-          m, given, index, rec_train.mean,
-          noise_frame(rec_train.variance, given.base(), index, bins, train_shift));
+      const auto [rec_train, train_frame] = training(cells, given);
+      return fit_mechanism(m, given, index, rec_train, train_frame);
     };
     const Mechanism* fitted = chosen->mechanism;
     MechanismFit fit = fit_on(rec_cells, *fitted, model);
@@ -526,9 +526,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
             return fit_on(cells, m, given);
           },
           [&](const Mechanism& m, const SimulationModel& given) {
-            const CellEstimate rec_train = training(cells);
-            const ProjectedFrame f =
-                noise_frame(rec_train.variance, given.base(), index, bins, train_shift);
+            const ProjectedFrame f = training(cells, given).second;
             return Eigen::VectorXd(projected_change(m, given, index, f, m.step()) / m.step());
           });
     };

@@ -25,12 +25,10 @@ CellEstimate SimulationModel::cells(const Mechanism* mechanism, double u) const
 
 SimulationModel SimulationModel::with(const Mechanism& mechanism, double u) const
 {
-  std::vector<PadTraces> applied;
+  SimulationModel given = *this; // keeps a followed_by effect
   for (std::size_t s = 0; s < seeds_.size(); ++s)
-    applied.push_back(mechanism.apply(seeds_[s], s, u));
-  SimulationModel given(std::move(applied), clock_, bins_);
-  if (after_)
-    return given.followed_by(*after_, after_u_);
+    given.seeds_[s] = mechanism.apply(seeds_[s], s, u);
+  given.base_ = given.cells(nullptr, 0.0);
   return given;
 }
 

@@ -75,17 +75,16 @@ public:
     }
     // Walk each falling branch from the loading sample before it (a cycle that only falls or
     // only loads has no turning point: nothing to share out).
-    const auto at = [&](int k) { return ((k % points) + points) % points; };
     for (int start = 0; start < points; ++start) {
-      if (!falling[start] || falling[at(start - 1)])
+      if (!falling[start] || falling[wrap(start - 1)])
         continue;
       int end = start;
-      while (falling[at(end + 1)] && at(end + 1) != start)
+      while (falling[wrap(end + 1)] && wrap(end + 1) != start)
         ++end;
-      const double top = value[at(start - 1)], bottom = value[at(end)];
+      const double top = value[wrap(start - 1)], bottom = value[wrap(end)];
       for (int k = start; k <= end; ++k)
-        share_[at(k)] =
-            top > bottom ? std::clamp((top - value[at(k)]) / (top - bottom), 0.0, 1.0) : 0.0;
+        share_[wrap(k)] =
+            top > bottom ? std::clamp((top - value[wrap(k)]) / (top - bottom), 0.0, 1.0) : 0.0;
     }
   }
 
@@ -95,13 +94,15 @@ public:
     const double x = phi * points - 0.5;
     const int k = static_cast<int>(std::floor(x));
     const double w = x - k;
-    const double a = share_[((k % points) + points) % points], b = share_[(k + 1) % points];
+    const double a = share_[wrap(k)], b = share_[wrap(k + 1)];
     if (a >= 0.0 && b >= 0.0)
       return (1.0 - w) * a + w * b;
     return w < 0.5 ? a : b;
   }
 
 private:
+  static int wrap(int k) { return ((k % points) + points) % points; }
+
   std::vector<double> share_;
 };
 
