@@ -344,21 +344,19 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
                       {"before_Pa", t.before},
                       {"after_Pa", t.after}});
   const bool named = std::isfinite(d.estimate);
-  const nlohmann::json besides =
-      d.besides.mechanism.empty()
-          ? nlohmann::json(nullptr)
-          : nlohmann::json{
-                {"mechanism", d.besides.mechanism},
-                {"lm", d.besides.lm},
-                {"p_value", d.besides.p_value},
-                {"step_estimate", d.besides.step_estimate},
-                {"fitted", d.besides.fitted},
-                {"parameter", d.besides.parameter},
-                {"estimate", finite_or_null(d.besides.estimate)},
-                {"ci_low", finite_or_null(d.besides.ci_low)},
-                {"ci_high", finite_or_null(d.besides.ci_high)},
-                {"cosine", finite_or_null(d.besides.cosine)},
-                {"heldout_rmse_best_alone_Pa", finite_or_null(d.besides.heldout_rmse_best_alone)}};
+  nlohmann::json besides = nlohmann::json::array();
+  for (const diagnosis::Besides& b : d.besides)
+    besides.push_back({{"mechanism", b.mechanism},
+                       {"lm", b.lm},
+                       {"p_value", b.p_value},
+                       {"step_estimate", b.step_estimate},
+                       {"fitted", b.fitted},
+                       {"parameter", b.fitted ? nlohmann::json(b.parameter) : nlohmann::json()},
+                       {"estimate", finite_or_null(b.estimate)},
+                       {"ci_low", finite_or_null(b.ci_low)},
+                       {"ci_high", finite_or_null(b.ci_high)},
+                       {"collinearity", finite_or_null(b.collinearity)},
+                       {"heldout_rmse_without_Pa", finite_or_null(b.heldout_rmse_without)}});
   return {
       {"mismatch", d.mismatch},
       {"located", located},
@@ -471,12 +469,12 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
     md << "The signature's runs are " << 100.0 * d.signature_reliability
        << " % signal (the fit corrects for their noise), and their noise spreads the estimate by "
        << d.signature_sd << " " << d.unit << " (a jackknife over them; in the CI).\n\n";
-  if (d.besides.fitted)
-    md << "Besides it, fitted jointly (each given the other; signature cosine " << d.besides.cosine
-       << "): " << d.besides.mechanism << ", " << d.besides.parameter << " = " << d.besides.estimate
-       << " " << d.besides.unit << " (95 % CI " << d.besides.ci_low << " to " << d.besides.ci_high
-       << "). Without it the held-out RMSE would be " << d.besides.heldout_rmse_best_alone
-       << " Pa.\n\n";
+  for (const diagnosis::Besides& b : d.besides)
+    if (b.fitted)
+      md << "Besides it, fitted jointly (each given the others; collinearity " << b.collinearity
+         << "): " << b.mechanism << ", " << b.parameter << " = " << b.estimate << " " << b.unit
+         << " (95 % CI " << b.ci_low << " to " << b.ci_high
+         << "). Without it the held-out RMSE would be " << b.heldout_rmse_without << " Pa.\n\n";
   md << "Held-out RMSE " << d.heldout_rmse_before << " Pa before, " << d.heldout_rmse_after
      << " Pa after (held-out cycles " << d.heldout_cycles_rmse_before << " -> "
      << d.heldout_cycles_rmse_after << " Pa; held-out pad " << d.heldout_pad << " "

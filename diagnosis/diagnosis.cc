@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -197,42 +196,94 @@ Candidate score_candidate(const Mechanism& m, const SimulationModel& model,
   return c;
 }
 
-// The named mechanism's partner (a sensor has several effects): each other candidate's score
-// test against what the fitted mechanism leaves, with the fitted one's own direction there
-// projected out, so that its curvature (saturation's kink) is not another's to explain.  The
-// significant one with the largest LM, Bonferroni over the others; empty if none.
-// `sim` is the model with the fitted mechanism at u, `cells` and `rec` the recording as the fit
-// aligns it.
-Besides besides_the_fitted(const std::vector<Candidate>& candidates, std::size_t named,
-                           const Mechanism& fitted, double u, const SimulationModel& model,
+// The strongest candidate not `taken` that is significant in `residual` with the directions of
+// `span` projected out of its signature, Bonferroni over the candidates not taken; empty if
+// none.  `cells` and `rec` are the recording as the residual aligns it.
+Besides strongest_besides(const std::vector<Candidate>& candidates,
+                          const std::vector<std::string>& taken, const Eigen::MatrixXd& span,
+                          const Eigen::VectorXd& residual, const ProjectedFrame& frame,
+                          const CycleCells& cells, const CellEstimate& rec, double alpha)
+{
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(span);
+  const Eigen::MatrixXd basis =
+      qr.householderQ() * Eigen::MatrixXd::Identity(span.rows(), span.cols());
+  Besides out;
+  const double others = static_cast<double>(candidates.size() - taken.size());
+  for (const Candidate& c : candidates) {
+    const Mechanism& m = *c.mechanism;
+    if (std::find(taken.begin(), taken.end(), m.name()) != taken.end())
+      continue;
+    const Eigen::VectorXd z = c.signature - basis * (basis.transpose() * c.signature);
+    if (z.norm() <= 1e-6 * c.signature.norm())
+      continue; // within the span: nothing of its own
+    const Score s = score_test(residual, z);
+    if ((m.lower() >= 0.0 && s.step < 0.0) || (m.upper() <= 0.0 && s.step > 0.0))
+      continue;
+    const double p =
+        std::min(1.0, others * robust_score_p(frame, residual, z.normalized(), cells, rec));
+    if (p < alpha && s.lm > out.lm) {
+      out = {};
+      out.mechanism = m.name();
+      out.lm = s.lm;
+      out.p_value = p;
+      out.step_estimate = m.reported(std::clamp(s.step, m.lower(), m.upper()));
+    }
+  }
+  return out;
+}
+
+// What the best candidate explains of chi^2 together with the partners significant besides it
+// in the score tests (at most `partners`), each found with the signatures before it projected
+// out: several effects at once can each explain less than half the excess.
+double explained_with_partners(const std::vector<Candidate>& candidates, std::size_t best,
+                               int partners, const Eigen::VectorXd& residual,
+                               const ProjectedFrame& frame, const CycleCells& cells,
+                               const CellEstimate& rec, double alpha)
+{
+  std::vector<std::string> taken{candidates[best].mechanism->name()};
+  Eigen::MatrixXd span = candidates[best].signature;
+  double explained = candidates[best].explains;
+  for (int k = 0; k < partners; ++k) {
+    const Besides b =
+        strongest_besides(candidates, taken, span, residual, frame, cells, rec, alpha);
+    if (b.mechanism.empty())
+      break;
+    explained += b.lm;
+    const auto partner = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
+      return c.mechanism->name() == b.mechanism;
+    });
+    taken.push_back(b.mechanism);
+    span.conservativeResize(Eigen::NoChange, span.cols() + 1);
+    span.col(span.cols() - 1) = partner->signature;
+  }
+  return explained;
+}
+
+// A partner of the fitted mechanisms (a sensor has several effects): the strongest besides in
+// what they leave, with their own directions there projected out, so that a fitted one's
+// curvature (saturation's kink) is not another's to explain.  `sim` is the model with the
+// fitted effects, `cells` and `rec` the recording as their fit aligns it.
+Besides besides_the_fitted(const std::vector<Candidate>& candidates,
+                           const std::vector<Effect>& fitted, const SimulationModel& model,
                            const CellEstimate& sim, const std::vector<std::size_t>& all,
                            const ProjectedFrame& frame, const CycleCells& cells,
                            const CellEstimate& rec, double alpha)
 {
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, sim.mean));
-  const double h = 0.1 * std::abs(fitted.step());
-  const double lo = std::max(fitted.lower(), u - h), hi = std::min(fitted.upper(), u + h);
-  const Eigen::VectorXd own = (projected_change(fitted, model, all, frame, hi) -
-                               projected_change(fitted, model, all, frame, lo))
-                                  .normalized();
-  Besides out;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (k == named)
-      continue;
-    const Mechanism& m = *candidates[k].mechanism;
-    const Eigen::VectorXd& signature = candidates[k].signature;
-    const Eigen::VectorXd z = signature - signature.dot(own) * own;
-    if (z.norm() <= 1e-6 * signature.norm())
-      continue; // parallel: nothing of its own
-    const Score s = score_test(residual, z);
-    if ((m.lower() >= 0.0 && s.step < 0.0) || (m.upper() <= 0.0 && s.step > 0.0))
-      continue;
-    const double p = std::min(1.0, static_cast<double>(candidates.size() - 1) *
-                                       robust_score_p(frame, residual, z.normalized(), cells, rec));
-    if (p < alpha && s.lm > out.lm)
-      out = {m.name(), s.lm, p, m.reported(std::clamp(s.step, m.lower(), m.upper()))};
+  Eigen::MatrixXd own(residual.size(), static_cast<Eigen::Index>(fitted.size()));
+  std::vector<std::string> taken;
+  for (std::size_t j = 0; j < fitted.size(); ++j) {
+    const Mechanism& m = *fitted[j].mechanism;
+    std::vector<Effect> others = fitted;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(j));
+    const SimulationModel given = given_the_others(std::move(others), m, model);
+    const double u = fitted[j].u, h = 0.1 * std::abs(m.step());
+    const double lo = std::max(m.lower(), u - h), hi = std::min(m.upper(), u + h);
+    own.col(static_cast<Eigen::Index>(j)) =
+        projected_change(m, given, all, frame, hi) - projected_change(m, given, all, frame, lo);
+    taken.push_back(m.name());
   }
-  return out;
+  return strongest_besides(candidates, taken, own, residual, frame, cells, rec, alpha);
 }
 
 } // namespace
@@ -366,7 +417,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   const Candidate* chosen = nullptr;
   if (out.mismatch) {
     out.mechanism = "unexplained";
-    if (!order.empty() && candidates[order[0]].explains >= settings.explained_share * excess) {
+    if (!order.empty() &&
+        explained_with_partners(candidates, order[0], settings.partners, residual, frame, rec_cells,
+                                rec, settings.alpha) >= settings.explained_share * excess) {
       chosen = &candidates[order[0]];
       out.mechanism = chosen->mechanism->name();
       for (const Inseparable& pair : out.inseparable)
@@ -413,8 +466,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     std::string mechanism, parameter, unit;
     double estimate = nan, low = nan, high = nan, today = nan;
   } dismissed;
-  // With a jointly fitted partner: the best alone, and the recording as that aligns it.
-  std::optional<std::pair<CycleCells, CellEstimate>> best_alone;
+  // Before each fitted partner: the recording as the fit without it aligns it, and the fit.
+  std::vector<std::pair<CycleCells, CellEstimate>> without;
   const CellEstimate sim_after = chosen ? [&] {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
     const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
@@ -426,15 +479,15 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
       return std::pair{rec.mean, noise_frame(rec.variance, given.base(), index, bins, train_shift)};
     };
     const auto fit_on = [&](const CycleCells& cells, const Mechanism& m,
-                            const SimulationModel& given) {
+                            const SimulationModel& given, bool interval = true) {
       const auto [rec_train, train_frame] = training(cells, given);
-      return fit_mechanism(m, given, index, rec_train, train_frame);
+      return fit_mechanism(m, given, index, rec_train, train_frame, interval);
     };
     const Mechanism* fitted = chosen->mechanism;
     MechanismFit fit = fit_on(rec_cells, *fitted, model);
     // The contest's secant at the one-step estimate is the first refinement.
     if (chosen->refined) {
-      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library, model).u);
+      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library, model, false).u);
       out.refinements = 1;
     }
     // A linear response from one perturbed run (or a first-order operator) is biased at an
@@ -483,7 +536,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     realign(model.with(*fitted, fit.u).seeds());
     fit = fit_on(fitted_cells, *fitted, model);
     widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
-      return fit_on(fitted_cells, m, model).u;
+      return fit_on(fitted_cells, m, model, false).u;
     });
     const auto holds_today = [](const MechanismFit& f) { return f.low <= 0.0 && 0.0 <= f.high; };
     const auto interval = [](const Mechanism& m, const MechanismFit& f) {
@@ -506,51 +559,74 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     out.signature_reliability = fit.signature_reliability;
     out.parameter = fitted->parameter();
     out.unit = fitted->unit();
+    // The best was fitted as if alone, and absorbed some of its partners: each partner found
+    // in what the fitted ones leave is fitted with them, each given the others, then aligned
+    // again on the simulation with all (as for one) and fitted once more.  A partner whose
+    // joint fit holds today's model for one of them is only reported, and the search ends.
+    std::vector<Effect> joint{{fitted, fit.u}};
     CellEstimate after = model.cells(fitted, fit.u);
-    out.besides = besides_the_fitted(candidates, order[0], *fitted, fit.u, model, after, all,
-                                     frame, fitted_cells, recording_estimate(fitted_cells),
-                                     settings.alpha);
-    const auto partner = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
-      return c.mechanism->name() == out.besides.mechanism;
-    });
-    if (partner == candidates.end())
-      return after;
-    // The best was fitted as if alone, and absorbed some of its partner: fit both, each given
-    // the other, align again on the simulation with both (as for one) and fit once more.
-    // Neither is kept if its joint CI holds today's model.
-    const Mechanism& second = *partner->mechanism;
-    const auto fit_jointly_on = [&](const CycleCells& cells, double first_u) {
-      return fit_jointly(
-          *fitted, first_u, second, model,
-          [&](const Mechanism& m, const SimulationModel& given) {
-            return fit_on(cells, m, given);
-          },
-          [&](const Mechanism& m, const SimulationModel& given) {
-            const ProjectedFrame f = training(cells, given).second;
-            return Eigen::VectorXd(projected_change(m, given, index, f, m.step()) / m.step());
-          });
-    };
-    const CycleCells alone_cells = fitted_cells;
-    const analysis::CycleClock alone_clock = out.recording_clock;
-    const double alone_realignment = out.realignment;
-    JointFit joint = fit_jointly_on(fitted_cells, fit.u);
-    realign(jointly_applied(*fitted, joint.first.u, second, joint.second.u, model).seeds());
-    joint = fit_jointly_on(fitted_cells, joint.first.u);
-    out.besides.cosine = joint.cosine;
-    if (holds_today(joint.first) || holds_today(joint.second)) {
-      fitted_cells = alone_cells;
-      out.recording_clock = alone_clock;
-      out.realignment = alone_realignment;
-      return after;
+    for (int k = 0; k < settings.partners; ++k) {
+      Besides found = besides_the_fitted(candidates, joint, model, after, all, frame, fitted_cells,
+                                         recording_estimate(fitted_cells), settings.alpha);
+      if (found.mechanism.empty())
+        break;
+      const auto partner = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
+        return c.mechanism->name() == found.mechanism;
+      });
+      std::vector<const Mechanism*> members;
+      std::vector<double> start;
+      for (const Effect& e : joint)
+        members.push_back(e.mechanism), start.push_back(e.u);
+      members.push_back(partner->mechanism);
+      start.push_back(0.0);
+      out.besides.push_back(found);
+      const auto fit_jointly_on = [&](const CycleCells& cells, std::vector<double> from) {
+        return fit_jointly(
+            members, std::move(from), model,
+            [&](const Mechanism& m, const SimulationModel& given, bool interval) {
+              return fit_on(cells, m, given, interval);
+            },
+            [&](const Mechanism& m, const SimulationModel& given) {
+              const ProjectedFrame f = training(cells, given).second;
+              return Eigen::VectorXd(projected_change(m, given, index, f, m.step()) / m.step());
+            });
+      };
+      const auto effects = [&](const JointFit& j) {
+        std::vector<Effect> e;
+        for (std::size_t i = 0; i < members.size(); ++i)
+          e.push_back({members[i], j.fits[i].u});
+        return e;
+      };
+      const CycleCells cells_without = fitted_cells;
+      const analysis::CycleClock clock_without = out.recording_clock;
+      const double realignment_without = out.realignment;
+      JointFit all_fits = fit_jointly_on(fitted_cells, start);
+      realign(jointly_applied(effects(all_fits), model).seeds());
+      std::vector<double> from;
+      for (const MechanismFit& f : all_fits.fits)
+        from.push_back(f.u);
+      all_fits = fit_jointly_on(fitted_cells, std::move(from));
+      if (std::any_of(all_fits.fits.begin(), all_fits.fits.end(), holds_today)) {
+        fitted_cells = cells_without;
+        out.recording_clock = clock_without;
+        out.realignment = realignment_without;
+        break;
+      }
+      without.push_back({cells_without, std::move(after)});
+      report(all_fits.fits[0]);
+      for (std::size_t i = 1; i < members.size(); ++i) {
+        Besides& b = out.besides[i - 1];
+        b.fitted = true;
+        b.parameter = members[i]->parameter();
+        b.unit = members[i]->unit();
+        b.estimate = members[i]->reported(all_fits.fits[i].u);
+        std::tie(b.ci_low, b.ci_high) = interval(*members[i], all_fits.fits[i]);
+        b.collinearity = all_fits.collinearity[i];
+      }
+      joint = effects(all_fits);
+      after = jointly_applied(joint, model).base();
     }
-    report(joint.first);
-    out.besides.fitted = true;
-    out.besides.parameter = second.parameter();
-    out.besides.unit = second.unit();
-    out.besides.estimate = second.reported(joint.second.u);
-    std::tie(out.besides.ci_low, out.besides.ci_high) = interval(second, joint.second);
-    best_alone = {alone_cells, std::move(after)};
-    return jointly_applied(*fitted, joint.first.u, second, joint.second.u, model).base();
+    return after;
   }()
                                       : base;
   if (!dismissed.mechanism.empty()) {
@@ -589,8 +665,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   }
   out.heldout_rmse_before = rmse(before);
   out.heldout_rmse_after = rmse(after);
-  if (best_alone)
-    out.besides.heldout_rmse_best_alone = rmse(heldout(best_alone->first, best_alone->second));
+  for (std::size_t k = 0; k < without.size(); ++k)
+    out.besides[k].heldout_rmse_without = rmse(heldout(without[k].first, without[k].second));
 
   // 7. The traces of the report, the recording as the final alignment places it.
   const CellEstimate rec_fitted = chosen ? recording_estimate(fitted_cells) : rec;
@@ -645,21 +721,23 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   100.0 * (out.heldout_rmse_after / out.heldout_rmse_before - 1.0));
   }
   out.sentence = buffer;
-  const Besides& b = out.besides;
-  if (b.fitted) {
-    std::snprintf(buffer, sizeof buffer,
-                  " Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g), and "
-                  "fitted with it: %s = %.4g %s (95 %% CI %.4g to %.4g); without it the held-out "
-                  "RMSE would be %.1f Pa.",
-                  b.mechanism.c_str(), b.lm, b.p_value, b.parameter.c_str(), b.estimate,
-                  b.unit.c_str(), b.ci_low, b.ci_high, b.heldout_rmse_best_alone);
-    out.sentence += buffer;
-  } else if (!b.mechanism.empty()) {
-    std::snprintf(buffer, sizeof buffer,
-                  " Besides it, %s is significant in what the fit leaves (LM %.1f, p = %.2g; "
-                  "one step from today's model: %.4g), but a joint fit cannot exclude today's "
-                  "model for one of the two.",
-                  b.mechanism.c_str(), b.lm, b.p_value, b.step_estimate);
+  for (std::size_t k = 0; k < out.besides.size(); ++k) {
+    const Besides& b = out.besides[k];
+    const char* besides = k == 0 ? "Besides it" : "Besides them";
+    if (b.fitted)
+      std::snprintf(buffer, sizeof buffer,
+                    " %s, %s is significant in what the fit leaves (LM %.1f, p = %.2g), and "
+                    "fitted with %s: %s = %.4g %s (95 %% CI %.4g to %.4g); without it the "
+                    "held-out RMSE would be %.1f Pa.",
+                    besides, b.mechanism.c_str(), b.lm, b.p_value, k == 0 ? "it" : "them",
+                    b.parameter.c_str(), b.estimate, b.unit.c_str(), b.ci_low, b.ci_high,
+                    b.heldout_rmse_without);
+    else
+      std::snprintf(buffer, sizeof buffer,
+                    " %s, %s is significant in what the fit leaves (LM %.1f, p = %.2g; one step "
+                    "from there: %.4g), but a joint fit cannot exclude today's model for one of "
+                    "them.",
+                    besides, b.mechanism.c_str(), b.lm, b.p_value, b.step_estimate);
     out.sentence += buffer;
   }
   return out;

@@ -33,6 +33,7 @@ struct DiagnosisSettings
   // Candidates scoring at least this share of the best's LM are scored again at their one-step
   // estimates (the contest, where Refinement makes runs; none with refinements = 0).
   double contest_share = 0.5;
+  int partners = 2; // at most, found and fitted besides the named mechanism
 };
 
 // Simulations at a candidate's estimate `value` (in its parameter's units), for the contest and
@@ -62,23 +63,26 @@ struct RankedMechanism
   double contest_lm = 0.0, contest_estimate = 0.0;
 };
 
-// A second mechanism besides the best (a sensor has several): its score test given the best,
-// with the best's signature projected out too, and the two fitted jointly.
+// A mechanism besides the best (a sensor has several): its score test given the best and the
+// partners found before it, with their signatures projected out too, and all fitted jointly.
 struct Besides
 {
-  std::string mechanism; // empty: no other candidate is significant given the best
+  std::string mechanism;
   double lm = 0.0;
-  double p_value = 1.0;       // Bonferroni over the other candidates
+  double p_value = 1.0;       // Bonferroni over the candidates not yet fitted
   double step_estimate = 0.0; // one Gauss-Newton step, in the parameter's units
-  // Fitted jointly with the best (each given the other), unless either one's CI then holds
-  // today's model; the best's estimate and CI in Diagnosis are then the joint fit's too.
+  // Fitted jointly with the best and the partners before it (each given the others), unless
+  // one's CI then holds today's model; the estimates and CIs in Diagnosis and of the partners
+  // before it are then the joint fit's too.
   bool fitted = false;
   std::string parameter, unit;
   static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
   double estimate = unset, ci_low = unset, ci_high = unset;
-  double cosine = unset; // of the two projected signatures, each given the other
-  // The held-out RMSE with the best alone (heldout_rmse_after has both) [Pa].
-  double heldout_rmse_best_alone = unset;
+  // Of its projected signature, the multiple correlation with the other fitted ones' (for a
+  // pair, |cosine|).
+  double collinearity = unset;
+  // The held-out RMSE with the mechanisms fitted before it, without it [Pa].
+  double heldout_rmse_without = unset;
 };
 
 struct Inseparable
@@ -122,7 +126,8 @@ struct Diagnosis
   double signature_reliability = 1.0;
   std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
-  Besides besides;                                              // when a mechanism is named
+  std::vector<Besides> besides; // when a mechanism is named: partners in the order found
+
   std::vector<std::pair<std::string, double>> detection_limits; // in the parameter's units
   std::string heldout_pad;
   double heldout_rmse_before = 0.0, heldout_rmse_after = 0.0; // [Pa]

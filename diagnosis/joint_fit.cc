@@ -13,54 +13,88 @@ void widen(MechanismFit& fit, const Mechanism& m, double factor)
   fit.high = std::min(m.upper(), fit.u + factor * (fit.high - fit.u));
 }
 
-// The simulation given `fixed` at u, in the order of the rig against `fitted`.
-SimulationModel given(const SimulationModel& model, const Mechanism& fixed, double u,
-                      const Mechanism& fitted)
+void in_rig_order(std::vector<Effect>& effects)
 {
-  return fixed.kind() < fitted.kind() ? model.with(fixed, u) : model.followed_by(fixed, u);
+  std::stable_sort(effects.begin(), effects.end(), [](const Effect& a, const Effect& b) {
+    return a.mechanism->kind() < b.mechanism->kind();
+  });
 }
 
 } // namespace
 
-JointFit fit_jointly(const Mechanism& first, double first_u, const Mechanism& second,
+SimulationModel jointly_applied(std::vector<Effect> effects, const SimulationModel& model)
+{
+  in_rig_order(effects);
+  SimulationModel out = model;
+  for (const Effect& e : effects)
+    out = out.with(*e.mechanism, e.u);
+  return out;
+}
+
+SimulationModel given_the_others(std::vector<Effect> fixed, const Mechanism& fitted,
+                                 const SimulationModel& model)
+{
+  in_rig_order(fixed);
+  SimulationModel out = model;
+  for (const Effect& e : fixed)
+    out = e.mechanism->kind() < fitted.kind() ? out.with(*e.mechanism, e.u)
+                                              : out.followed_by(*e.mechanism, e.u);
+  return out;
+}
+
+JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms, std::vector<double> start,
                      const SimulationModel& model, const ConditionalFit& fit,
                      const ProjectedSignature& signature)
 {
+  const std::size_t n = mechanisms.size();
+  std::vector<double>& u = start;
+  const auto given = [&](std::size_t i) {
+    std::vector<Effect> others;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i)
+        others.push_back({mechanisms[j], u[j]});
+    return given_the_others(std::move(others), *mechanisms[i], model);
+  };
   JointFit out;
-  double u = first_u, v = 0.0;
-  const double tol_u = 1e-3 * std::abs(first.step()), tol_v = 1e-3 * std::abs(second.step());
   for (out.sweeps = 1; out.sweeps <= 50; ++out.sweeps) {
-    const double v_next = fit(second, given(model, first, u, second)).u;
-    const double u_next = fit(first, given(model, second, v_next, first)).u;
-    const bool still = std::abs(u_next - u) < tol_u && std::abs(v_next - v) < tol_v;
-    u = u_next, v = v_next;
+    bool still = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = n - 1 - k; // the newest first, the first last
+      const double next = fit(*mechanisms[i], given(i), false).u;
+      still = still && std::abs(next - u[i]) < 1e-3 * std::abs(mechanisms[i]->step());
+      u[i] = next;
+    }
     if (still)
       break;
   }
   out.sweeps = std::min(out.sweeps, 50);
-  const SimulationModel given_first = given(model, first, u, second),
-                        given_second = given(model, second, v, first);
-  out.first = fit(first, given_second);
-  out.second = fit(second, given_first);
-  const Eigen::VectorXd a = signature(first, given_second), b = signature(second, given_first);
-  const double norms = a.norm() * b.norm();
-  out.cosine = norms > 0.0 ? a.dot(b) / norms : 0.0;
-  const double factor = 1.0 / std::sqrt(std::max(1e-6, 1.0 - out.cosine * out.cosine));
-  widen(out.first, first, factor);
-  widen(out.second, second, factor);
-  widen_for_signature_noise(out.first, first,
-                            [&](const Mechanism& m) { return fit(m, given_second).u; });
-  widen_for_signature_noise(out.second, second,
-                            [&](const Mechanism& m) { return fit(m, given_first).u; });
+  std::vector<SimulationModel> givens;
+  for (std::size_t i = 0; i < n; ++i)
+    givens.push_back(given(i));
+  Eigen::MatrixXd D(signature(*mechanisms[0], givens[0]).size(), n);
+  for (std::size_t i = 0; i < n; ++i)
+    D.col(i) = signature(*mechanisms[i], givens[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    // R^2 of the signature's regression on the others' (the variance inflation 1 / (1 - R^2)).
+    Eigen::MatrixXd others(D.rows(), static_cast<Eigen::Index>(n) - 1);
+    for (std::size_t j = 0, c = 0; j < n; ++j)
+      if (j != i)
+        others.col(c++) = D.col(j);
+    const double norm2 = D.col(i).squaredNorm();
+    double r2 = 0.0;
+    if (n > 1 && norm2 > 0.0) {
+      const Eigen::VectorXd left =
+          D.col(i) - others * others.colPivHouseholderQr().solve(Eigen::VectorXd(D.col(i)));
+      r2 = std::clamp(1.0 - left.squaredNorm() / norm2, 0.0, 1.0 - 1e-6);
+    }
+    out.collinearity.push_back(std::sqrt(r2));
+    MechanismFit f = fit(*mechanisms[i], givens[i], true);
+    widen(f, *mechanisms[i], 1.0 / std::sqrt(1.0 - r2));
+    widen_for_signature_noise(f, *mechanisms[i],
+                              [&](const Mechanism& m) { return fit(m, givens[i], false).u; });
+    out.fits.push_back(f);
+  }
   return out;
-}
-
-SimulationModel jointly_applied(const Mechanism& a, double u_a, const Mechanism& b, double u_b,
-                                const SimulationModel& model)
-{
-  const bool a_first = a.kind() < b.kind();
-  return model.with(a_first ? a : b, a_first ? u_a : u_b)
-      .with(a_first ? b : a, a_first ? u_b : u_a);
 }
 
 } // namespace beltsim::diagnosis

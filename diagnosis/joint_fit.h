@@ -1,43 +1,57 @@
 #pragma once
-// Two mechanisms at once (a real sensor has several effects): the named one and the partner
-// found besides it, each fitted given the other until neither moves, with intervals that hold
-// what the other's uncertainty adds (docs/diagnosis.md, step 6).
+// Several mechanisms at once (a real sensor has several effects): the named one and the
+// partners found besides it, each fitted given the others until none moves, with intervals that
+// hold what the others' uncertainty adds (docs/diagnosis.md, step 6).
 
 #include "diagnosis/mechanism_fit.h"
 #include "diagnosis/simulation_model.h"
 
 #include <Eigen/Dense>
 #include <functional>
+#include <vector>
 
 namespace beltsim::diagnosis {
 
-// Fits a mechanism on the training cells with `given` as the simulation (a fitted effect
-// applied to its seeds), and gives its projected change per unit u there.
-using ConditionalFit = std::function<MechanismFit(const Mechanism&, const SimulationModel& given)>;
+// A mechanism at a fitted size.  The mechanism must outlive every model given it.
+struct Effect
+{
+  const Mechanism* mechanism;
+  double u;
+};
+
+// The model's seeds with every effect applied in the order of the rig: the granular material,
+// then the drive, then the sensor (the order of MechanismKind).
+SimulationModel jointly_applied(std::vector<Effect> effects, const SimulationModel& model);
+
+// The simulation in which `fitted` acts among the fixed effects in the order of the rig: those
+// before it on the seeds (`with`), those after it on every trace it gives (`followed_by`).
+SimulationModel given_the_others(std::vector<Effect> fixed, const Mechanism& fitted,
+                                 const SimulationModel& model);
+
+// Fits a mechanism on the training cells with `given` as the simulation (fitted effects
+// applied), with its interval or only the estimate, and gives its projected change per unit u
+// there.
+using ConditionalFit =
+    std::function<MechanismFit(const Mechanism&, const SimulationModel& given, bool interval)>;
 using ProjectedSignature =
     std::function<Eigen::VectorXd(const Mechanism&, const SimulationModel& given)>;
 
 struct JointFit
 {
-  MechanismFit first, second;
-  // Of the two projected signatures, each given the other: the conditional intervals widen by
-  // 1 / sqrt(1 - cosine^2) to the joint ones of the linearised model.
-  double cosine = 0.0;
+  std::vector<MechanismFit> fits; // in the order of the mechanisms
+  // Of each projected signature (given the others), its multiple correlation R with the
+  // others' (for two, |cosine|): its conditional interval widens by 1 / sqrt(1 - R^2) to the
+  // joint one of the linearised model.
+  std::vector<double> collinearity;
   int sweeps = 0; // of the alternating fits
 };
 
-// Alternately fits `second` given `first` at its estimate and `first` given `second`, from
-// first_u, until a sweep moves neither by more than a thousandth of its step (at most 50
-// sweeps; the alternation converges by cosine^2 a sweep).  Each interval is widened for the
-// other's uncertainty, then for its signature runs' noise (widen_for_signature_noise).
-JointFit fit_jointly(const Mechanism& first, double first_u, const Mechanism& second,
+// Fits each mechanism in turn given the others at their estimates, the newest first and the
+// first last, from `start`, until a sweep moves none by more than a thousandth of its step (at
+// most 50 sweeps; the alternation converges by R^2 a sweep).  Each interval is widened for the
+// others' uncertainty, then for its signature runs' noise (widen_for_signature_noise).
+JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms, std::vector<double> start,
                      const SimulationModel& model, const ConditionalFit& fit,
                      const ProjectedSignature& signature);
-
-// The model's seeds with both mechanisms applied in the order of the rig: the granular
-// material, then the drive, then the sensor (the order of MechanismKind).  `a` and `b` must
-// outlive it.
-SimulationModel jointly_applied(const Mechanism& a, double u_a, const Mechanism& b, double u_b,
-                                const SimulationModel& model);
 
 } // namespace beltsim::diagnosis

@@ -17,7 +17,8 @@ constexpr double chi2_95 = 3.841458820694124; // chi^2_1 quantile at 0.95
 template <class G>
 double crossing(G g, double a, double b, double level)
 {
-  for (int k = 0; k < 40; ++k) {
+  // To a millionth of the bracket: an interval's end or a limit needs no more.
+  for (int k = 0; k < 20; ++k) {
     const double m = 0.5 * (a + b);
     (g(m) >= level ? b : a) = m;
   }
@@ -107,7 +108,7 @@ double detection_limit(const Mechanism& m, const SimulationModel& model,
 
 MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
                            const std::vector<std::size_t>& index, const std::vector<double>& rec,
-                           const ProjectedFrame& frame)
+                           const ProjectedFrame& frame, bool interval)
 {
   const auto chi2 = [&](double u) {
     std::vector<double> d = pick(model.cells(&m, u).mean, index);
@@ -158,6 +159,10 @@ MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
   fit.chi2 = corrected(fit.u);
   fit.signature_reliability = z2 > 0.0 ? 1.0 - v / z2 : 1.0;
   fit.dof = frame.degrees_of_freedom() > 1 ? frame.degrees_of_freedom() - 1 : 1;
+  if (!interval) {
+    fit.low = fit.high = fit.u;
+    return fit;
+  }
   const double scale = std::max(1.0, fit.chi2 / fit.dof);
   const double level = fit.chi2 + chi2_95 * scale;
   // Each end: step outwards until chi^2 exceeds the level (or the range ends), then bisect.

@@ -75,10 +75,12 @@ struct MechanismFit
 // operator (or the linear DEM response) on a bracket about it.  `recording` holds the recorded
 // cells in the order of `index`.  The interval is where chi^2
 // stays within 3.84 s^2 of its minimum, s^2 = max(1, chi2 / dof): the noise model's scale is
-// estimated, and where the fit leaves more than noise the interval widens accordingly.
+// estimated, and where the fit leaves more than noise the interval widens accordingly.  Without
+// `interval` only the estimate is found (low = high = u): most of the cost is the interval's.
 MechanismFit fit_mechanism(const Mechanism& m, const SimulationModel& model,
                            const std::vector<std::size_t>& index,
-                           const std::vector<double>& recording, const ProjectedFrame& frame);
+                           const std::vector<double>& recording, const ProjectedFrame& frame,
+                           bool interval = true);
 
 // A signature from perturbed runs (Mechanism::signature_runs() of at least 2) carries their
 // noise, which chi^2(u) does not see.  Its share of the estimate's spread is the jackknife over

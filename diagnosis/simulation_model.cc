@@ -1,7 +1,5 @@
 #include "diagnosis/simulation_model.h"
 
-#include <stdexcept>
-
 namespace beltsim::diagnosis {
 
 SimulationModel::SimulationModel(std::vector<PadTraces> seeds, analysis::CycleClock clock, int bins)
@@ -12,7 +10,9 @@ SimulationModel::SimulationModel(std::vector<PadTraces> seeds, analysis::CycleCl
 PadTraces SimulationModel::trace(std::size_t seed, const Mechanism* mechanism, double u) const
 {
   PadTraces t = mechanism ? mechanism->apply(seeds_[seed], seed, u) : seeds_[seed];
-  return after_ ? after_->apply(t, seed, after_u_) : t;
+  for (const auto& [effect, effect_u] : after_)
+    t = effect->apply(t, seed, effect_u);
+  return t;
 }
 
 CellEstimate SimulationModel::cells(const Mechanism* mechanism, double u) const
@@ -25,7 +25,7 @@ CellEstimate SimulationModel::cells(const Mechanism* mechanism, double u) const
 
 SimulationModel SimulationModel::with(const Mechanism& mechanism, double u) const
 {
-  SimulationModel given = *this; // keeps a followed_by effect
+  SimulationModel given = *this; // keeps the followed_by effects
   for (std::size_t s = 0; s < seeds_.size(); ++s)
     given.seeds_[s] = mechanism.apply(seeds_[s], s, u);
   given.base_ = given.cells(nullptr, 0.0);
@@ -34,11 +34,8 @@ SimulationModel SimulationModel::with(const Mechanism& mechanism, double u) cons
 
 SimulationModel SimulationModel::followed_by(const Mechanism& mechanism, double u) const
 {
-  if (after_)
-    throw std::logic_error("SimulationModel::followed_by: one effect after the fitted one only");
   SimulationModel given = *this;
-  given.after_ = &mechanism;
-  given.after_u_ = u;
+  given.after_.emplace_back(&mechanism, u);
   given.base_ = given.cells(nullptr, 0.0);
   return given;
 }

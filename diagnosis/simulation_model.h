@@ -6,6 +6,7 @@
 #include "diagnosis/cell_estimate.h"
 #include "diagnosis/mechanism.h"
 
+#include <utility>
 #include <vector>
 
 namespace beltsim::diagnosis {
@@ -20,12 +21,13 @@ public:
   const CellEstimate& base() const { return base_; }
   // The simulation given a fitted effect that acts before (`with`: on the seeds) or after
   // (`followed_by`: on every trace a mechanism gives, a sensor's on the drive's) the mechanism
-  // that `cells` applies.  `mechanism` must outlive the model.
+  // that `cells` applies; effects after it act in the order they were added.  `mechanism` must
+  // outlive the model.
   SimulationModel with(const Mechanism& mechanism, double u) const;
   SimulationModel followed_by(const Mechanism& mechanism, double u) const;
   // The cells of seed k alone, as simulated.
   std::vector<double> seed_cells(std::size_t k) const;
-  // Without the effect of `followed_by`, which only cells and seed_cells apply.
+  // Without the effects of `followed_by`, which only cells and seed_cells apply.
   const std::vector<PadTraces>& seeds() const { return seeds_; }
   const analysis::CycleClock& clock() const { return clock_; }
 
@@ -33,8 +35,7 @@ private:
   PadTraces trace(std::size_t seed, const Mechanism* mechanism, double u) const;
 
   std::vector<PadTraces> seeds_;
-  const Mechanism* after_ = nullptr;
-  double after_u_ = 0.0;
+  std::vector<std::pair<const Mechanism*, double>> after_;
   analysis::CycleClock clock_;
   int bins_;
   CellEstimate base_;

@@ -30,30 +30,48 @@ struct CycleShape
   {
     const double n = static_cast<double>(trace.size());
     for (std::size_t k = 0; k < trace.size(); ++k) {
-      const double phi = (k + 0.5) / n, v = trace[k];
+      const double v = trace[k];
+      const Harmonics t((k + 0.5) / n);
       mean += v / n;
-      for (int h = 1; h <= harmonics; ++h) {
-        a[h - 1] += 2.0 / n * v * std::cos(2.0 * std::numbers::pi * h * phi);
-        b[h - 1] += 2.0 / n * v * std::sin(2.0 * std::numbers::pi * h * phi);
+      for (int h = 0; h < harmonics; ++h) {
+        a[h] += 2.0 / n * v * t.cos[h];
+        b[h] += 2.0 / n * v * t.sin[h];
       }
     }
   }
   double swing(double phi) const // value minus mean
   {
+    const Harmonics t(phi);
     double s = 0.0;
-    for (int h = 1; h <= harmonics; ++h)
-      s += a[h - 1] * std::cos(2.0 * std::numbers::pi * h * phi) +
-           b[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi);
+    for (int h = 0; h < harmonics; ++h)
+      s += a[h] * t.cos[h] + b[h] * t.sin[h];
     return s;
   }
   double slope(double phi) const // d swing / d phi, up to 2 pi
   {
+    const Harmonics t(phi);
     double d = 0.0;
-    for (int h = 1; h <= harmonics; ++h)
-      d += h * (-a[h - 1] * std::sin(2.0 * std::numbers::pi * h * phi) +
-                b[h - 1] * std::cos(2.0 * std::numbers::pi * h * phi));
+    for (int h = 0; h < harmonics; ++h)
+      d += (h + 1) * (-a[h] * t.sin[h] + b[h] * t.cos[h]);
     return d;
   }
+
+private:
+  // cos and sin of 2 pi h phi for h = 1 to `harmonics`, from one sincos by the angle sums: the
+  // operators evaluate them at every sample of every run.
+  struct Harmonics
+  {
+    std::array<double, harmonics> cos, sin;
+    explicit Harmonics(double phi)
+    {
+      cos[0] = std::cos(2.0 * std::numbers::pi * phi);
+      sin[0] = std::sin(2.0 * std::numbers::pi * phi);
+      for (int h = 1; h < harmonics; ++h) {
+        cos[h] = cos[h - 1] * cos[0] - sin[h - 1] * sin[0];
+        sin[h] = sin[h - 1] * cos[0] + cos[h - 1] * sin[0];
+      }
+    }
+  };
 };
 
 // Where a pad's cycle unloads, and how far: on each falling branch of the cycle shape, from the

@@ -98,6 +98,10 @@ void DiagnosisParameters::declare(dealii::ParameterHandler& prm)
                    "again with runs at their one-step estimates, and those scores decide: a DEM "
                    "response need not stay linear over several steps. Each DEM contender costs a "
                    "run per signature seed, which the fit reuses if it wins; 1: only ties.");
+  declare_quantity(prm, "partners", "2", Integer(0, 5), "-",
+                   "At most so many further mechanisms, each found significant in what the "
+                   "named one and those before it leave, fitted jointly with them (a sensor has "
+                   "several effects); 0: the named one alone.");
   prm.declare_entry("mechanisms", default_mechanisms, dealii::Patterns::Anything(),
                     "Candidate mechanisms, comma-separated, from: rolling_resistance, cohesion, "
                     "end_wall_friction, belt_friction, size_spread (one perturbed run per seed "
@@ -134,6 +138,7 @@ void DiagnosisParameters::parse(dealii::ParameterHandler& prm, double frequency)
   poured_signatures = prm.get("signature packing") == "poured";
   settings.refinements = prm.get_integer("refinements");
   settings.contest_share = prm.get_double("contest share");
+  settings.partners = prm.get_integer("partners");
   simulated_cycles = prm.get_integer("simulated cycles");
   settings.phase_bins = prm.get_integer("phase bins");
   settings.discarded_cycles = prm.get_integer("discarded cycles");

@@ -19,8 +19,8 @@ def main(summary_path, png):
     with open(summary_path) as f:
         s = json.load(f)
     traces = s["traces"]
-    besides = s.get("besides") or {}
-    fitted = s["mechanism"] + (f" + {besides['mechanism']}" if besides.get("fitted") else "")
+    fitted = " + ".join([s["mechanism"]] + [b["mechanism"] for b in s.get("besides", [])
+                                            if b["fitted"]])
     bins = s["phase_bins"]
     z = np.array(s["z"][: len(traces) * bins]).reshape(len(traces), bins)
     fig, axes = plt.subplots(1 + len(traces), 1, figsize=(7, 2.2 * (1 + len(traces))))

@@ -2,8 +2,8 @@
 // effects"): every operator mechanism concealed at a 12.5 % rise of the global RMSE is named
 // top-1 with a CI covering the truth; a null control reports `none` in at least 19 of 20 noise
 // draws; an effect at half its detection limit is `none`; an effect outside the library is
-// `unexplained`; two confounded mechanisms are `not_separable`; of two effects at once, the
-// second is found besides the first and both are fitted jointly.
+// `unexplained`; two confounded mechanisms are `not_separable`; of two or three effects at
+// once, each is found besides those before it and all are fitted jointly.
 
 #include "diagnosis/dem_mechanism.h"
 #include "diagnosis/diagnosis.h"
@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <map>
 #include <numbers>
 
 namespace beltsim::diagnosis {
@@ -139,7 +140,7 @@ TEST_P(Concealed, IsNamedTopOneWithACiCoveringTheTruth)
   // The fit is validated on data it did not see.
   EXPECT_LT(d.heldout_rmse_after, d.heldout_rmse_before);
   // One effect, one name: nothing else is significant besides it.
-  EXPECT_EQ(d.besides.mechanism, "") << d.besides.lm;
+  EXPECT_TRUE(d.besides.empty()) << d.besides.front().mechanism;
 }
 
 INSTANTIATE_TEST_SUITE_P(TraceMechanisms, Concealed, ::testing::ValuesIn(trace_kinds),
@@ -292,11 +293,13 @@ TEST(RefinedDemMechanism, WithAGainBesidesItBothAreSized)
   EXPECT_GE(d.refinements, 1);
   EXPECT_LE(d.ci_low, truth);
   EXPECT_GE(d.ci_high, truth);
-  ASSERT_EQ(d.besides.mechanism, "sensor_gain");
-  ASSERT_TRUE(d.besides.fitted);
-  EXPECT_LE(d.besides.ci_low, gain_truth);
-  EXPECT_GE(d.besides.ci_high, gain_truth);
-  EXPECT_LT(d.heldout_rmse_after, d.besides.heldout_rmse_best_alone);
+  ASSERT_FALSE(d.besides.empty());
+  const Besides& partner = d.besides.front();
+  ASSERT_EQ(partner.mechanism, "sensor_gain");
+  ASSERT_TRUE(partner.fitted);
+  EXPECT_LE(partner.ci_low, gain_truth);
+  EXPECT_GE(partner.ci_high, gain_truth);
+  EXPECT_LT(d.heldout_rmse_after, partner.heldout_rmse_without);
 }
 
 // A DEM mechanism whose response is not linear: the change of the cycle's shape grows as
@@ -427,9 +430,10 @@ TEST(ContestedDemMechanism, ARaceTheLibraryStepLosesIsWonWithRunsAtTheEstimate)
   EXPECT_GE(d.ci_high, truth);
   // Than the misattribution alone (without runs it finds the rolling resistance besides the
   // gain, and the pair fits the held-out data about as well: 25.2 Pa against 25.6).
-  ASSERT_TRUE(first.besides.fitted);
-  EXPECT_EQ(first.besides.mechanism, "rolling_resistance");
-  EXPECT_LT(d.heldout_rmse_after, first.besides.heldout_rmse_best_alone);
+  ASSERT_FALSE(first.besides.empty());
+  ASSERT_TRUE(first.besides.front().fitted);
+  EXPECT_EQ(first.besides.front().mechanism, "rolling_resistance");
+  EXPECT_LT(d.heldout_rmse_after, first.besides.front().heldout_rmse_without);
 }
 
 // Hysteresis (an over-read while unloading) moves a pad's fundamental later, and with it the
@@ -481,22 +485,24 @@ TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirstAndBothAreSizedJointly)
         rng, [&](PadTraces p) { return hysteresis->apply(under_travel->apply(p, 0, u), 0, h); }));
     SCOPED_TRACE(d.sentence);
     EXPECT_EQ(d.mechanism, "rig_compliance");
-    EXPECT_EQ(d.besides.mechanism, "sensor_hysteresis");
-    EXPECT_LT(d.besides.p_value, 0.01);
-    EXPECT_GT(d.besides.step_estimate, 0.0);
-    ASSERT_TRUE(d.besides.fitted);
+    ASSERT_FALSE(d.besides.empty());
+    const Besides& b = d.besides.front();
+    EXPECT_EQ(b.mechanism, "sensor_hysteresis");
+    EXPECT_LT(b.p_value, 0.01);
+    EXPECT_GT(b.step_estimate, 0.0);
+    ASSERT_TRUE(b.fitted);
     const double travel = under_travel->reported(u), over_read = hysteresis->reported(h);
     std::printf("draw %d: rig/stroke %.5f (%.5f to %.5f, truth %.5f), hysteresis %.4f (%.4f to "
-                "%.4f, truth %.4f), cosine %.2f; held-out RMSE %.1f, first alone %.1f, both "
-                "%.1f Pa\n",
-                static_cast<int>(draw), d.estimate, d.ci_low, d.ci_high, travel, d.besides.estimate,
-                d.besides.ci_low, d.besides.ci_high, over_read, d.besides.cosine,
-                d.heldout_rmse_before, d.besides.heldout_rmse_best_alone, d.heldout_rmse_after);
+                "%.4f, truth %.4f), collinearity %.2f; held-out RMSE %.1f, first alone %.1f, "
+                "both %.1f Pa; %zu partners\n",
+                static_cast<int>(draw), d.estimate, d.ci_low, d.ci_high, travel, b.estimate,
+                b.ci_low, b.ci_high, over_read, b.collinearity, d.heldout_rmse_before,
+                b.heldout_rmse_without, d.heldout_rmse_after, d.besides.size());
     travel_error.push_back(d.estimate - travel);
-    hysteresis_error.push_back(d.besides.estimate - over_read);
+    hysteresis_error.push_back(b.estimate - over_read);
     travel_covered += d.ci_low <= travel && travel <= d.ci_high;
-    hysteresis_covered += d.besides.ci_low <= over_read && over_read <= d.besides.ci_high;
-    EXPECT_LT(d.heldout_rmse_after, d.besides.heldout_rmse_best_alone);
+    hysteresis_covered += b.ci_low <= over_read && over_read <= b.ci_high;
+    EXPECT_LT(d.heldout_rmse_after, b.heldout_rmse_without);
   }
   // Unbiased: each mean error within 3 standard errors of 0, from the draws' own spread.
   for (const auto* e : {&travel_error, &hysteresis_error}) {
@@ -509,6 +515,72 @@ TEST(TwoConcealed, TheSecondIsFoundBesidesTheFirstAndBothAreSizedJointly)
               draws);
   EXPECT_GE(travel_covered, 10);
   EXPECT_GE(hysteresis_covered, 10);
+}
+
+// Three effects at once, as a real sensor on a real rig has them: an under-travel, a gain
+// error and a closed-loop hysteresis, each at its concealed size.  Each is found in what the
+// ones before it leave, and all three are fitted jointly: every CI is calibrated, and the third
+// fits the held-out data better than the first two alone.
+TEST(ThreeConcealed, AreFoundOneBesidesTheOtherAndSizedJointly)
+{
+  constexpr int draws = 12;
+  const std::vector<MechanismKind> kinds = {
+      MechanismKind::rig_compliance, MechanismKind::sensor_gain, MechanismKind::sensor_hysteresis};
+  std::map<std::string, std::vector<double>> errors;
+  std::map<std::string, int> covered;
+  int found = 0; // draws in which all three are fitted
+  for (std::uint64_t draw = 0; draw < draws; ++draw) {
+    const Case c(301 + draw);
+    const std::uint64_t noise = 402 + draw;
+    std::vector<std::unique_ptr<Mechanism>> truth;
+    std::vector<double> size;
+    for (MechanismKind k : kinds) {
+      truth.push_back(generator(c.rig, k));
+      size.push_back(concealed_size(c.rig, *truth.back(), noise, concealed_rise));
+    }
+    std::mt19937_64 rng(noise);
+    const Diagnosis d = c.run(c.rig.recording(rng, [&](PadTraces p) {
+      for (std::size_t i = 0; i < kinds.size(); ++i) // in the order of the rig
+        p = truth[i]->apply(p, 0, size[i]);
+      return p;
+    }));
+    SCOPED_TRACE(d.sentence);
+    std::printf("draw %d: %s\n", static_cast<int>(draw), d.sentence.c_str());
+    std::map<std::string, std::pair<double, double>> ci = {{d.mechanism, {d.ci_low, d.ci_high}}};
+    std::map<std::string, double> estimate = {{d.mechanism, d.estimate}};
+    for (const Besides& b : d.besides)
+      if (b.fitted) {
+        ci[b.mechanism] = {b.ci_low, b.ci_high};
+        estimate[b.mechanism] = b.estimate;
+      }
+    // Whatever is named is one of the three: never a false partner.
+    for (const auto& [name, interval] : ci)
+      EXPECT_TRUE(std::any_of(truth.begin(), truth.end(), [&](const auto& t) {
+        return t->name() == name;
+      })) << name;
+    if (ci.size() < kinds.size())
+      continue;
+    ++found;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      const std::string name = truth[i]->name();
+      const double t = truth[i]->reported(size[i]);
+      errors[name].push_back(estimate[name] - t);
+      covered[name] += ci[name].first <= t && t <= ci[name].second;
+    }
+    EXPECT_LT(d.heldout_rmse_after, d.besides.back().heldout_rmse_without);
+  }
+  for (const auto& [name, e] : errors) {
+    const auto [mean, sd] = mean_and_sd(e);
+    std::printf("%s: mean error %.3g, SD %.3g, CI covers %d of %d\n", name.c_str(), mean, sd,
+                covered[name], found);
+    EXPECT_LT(std::abs(mean), 3.0 * sd / std::sqrt(static_cast<double>(found))) << name;
+    EXPECT_GE(covered[name], found - 2) << name;
+  }
+  // Measured: all three fitted in 10 of 12 (the gain, weakest given the others, missed twice);
+  // with 10/12 a draw, 8 or more has probability 0.96.  Their CIs covered 10, 10 and 9 of 10;
+  // a calibrated 95 % CI covers all but 2 of 10 with probability 0.99.
+  std::printf("all three fitted in %d of %d draws\n", found, draws);
+  EXPECT_GE(found, 8);
 }
 
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)

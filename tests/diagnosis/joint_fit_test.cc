@@ -1,5 +1,5 @@
-// The joint fit of two mechanisms against the exact two-parameter least squares, and the order
-// of the rig in which a simulation given a fitted effect applies it.
+// The joint fit of several mechanisms against the exact least squares of their parameters, and
+// the order of the rig in which a simulation given fitted effects applies them.
 
 #include "diagnosis/joint_fit.h"
 
@@ -14,7 +14,7 @@ constexpr double f = 2.0; // drive frequency [Hz]
 constexpr int bins = 10;
 
 // p' = p (1 + u) (a sensor gain) or p' = p + u (100 + 200 sin(2 pi f t + phase)) Pa (a material
-// effect), whose directions overlap (cosine about 0.6).
+// or drive effect), whose directions overlap.
 class Linear : public Mechanism
 {
 public:
@@ -70,18 +70,19 @@ Eigen::VectorXd change(const Mechanism& m, const SimulationModel& given, double 
   return d;
 }
 
-TEST(JointFit, ReachesTheTwoParameterLeastSquaresAndWidensToItsMarginalIntervals)
+TEST(JointFit, ReachesTheLeastSquaresOfThreeAndWidensToTheirMarginalIntervals)
 {
   const SimulationModel model = two_seeds();
-  const Linear shape(MechanismKind::rolling_resistance, 0.3), gain(MechanismKind::sensor_gain, 0);
-  // The recording: both effects, in the order of the rig (the shape, then the gain).
-  const double a = 0.12, b = 0.05;
-  const CellEstimate truth = jointly_applied(shape, a, gain, b, model).base();
+  const Linear shape(MechanismKind::rolling_resistance, 0.3),
+      drive(MechanismKind::rig_compliance, 1.9), gain(MechanismKind::sensor_gain, 0);
+  // The recording: all three, in the order of the rig (the shape, the drive, then the gain).
+  const double a = 0.12, b = -0.04, c = 0.05;
+  const CellEstimate truth = jointly_applied({{&gain, c}, {&shape, a}, {&drive, b}}, model).base();
   Eigen::VectorXd rec(bins);
   for (int k = 0; k < bins; ++k)
     rec[k] = truth.mean[k];
-  // Least squares of one parameter given the other, conditional half-width 1 / |d|.
-  const ConditionalFit fit = [&](const Mechanism& m, const SimulationModel& given) {
+  // Least squares of one parameter given the others, conditional half-width 1 / |d|.
+  const ConditionalFit fit = [&](const Mechanism& m, const SimulationModel& given, bool) {
     Eigen::VectorXd r = rec;
     for (int k = 0; k < bins; ++k)
       r[k] -= given.base().mean[k];
@@ -95,21 +96,32 @@ TEST(JointFit, ReachesTheTwoParameterLeastSquaresAndWidensToItsMarginalIntervals
   const ProjectedSignature signature = [&](const Mechanism& m, const SimulationModel& given) {
     return Eigen::VectorXd(change(m, given, 1.0));
   };
-  const JointFit joint = fit_jointly(shape, 0.0, gain, model, fit, signature);
-  // The gain scales the shape: the pair is not linear, but its least squares is (a, b) exactly.
-  EXPECT_NEAR(joint.first.u, a, 1e-3 * shape.step());
-  EXPECT_NEAR(joint.second.u, b, 1e-3 * gain.step());
+  const JointFit joint =
+      fit_jointly({&shape, &gain, &drive}, {0.0, 0.0, 0.0}, model, fit, signature);
+  // The gain scales the others: the model is not linear, but its least squares is exact.
+  ASSERT_EQ(joint.fits.size(), 3u);
+  EXPECT_NEAR(joint.fits[0].u, a, 1e-3 * shape.step());
+  EXPECT_NEAR(joint.fits[1].u, c, 1e-3 * gain.step());
+  EXPECT_NEAR(joint.fits[2].u, b, 1e-3 * drive.step());
   EXPECT_LT(joint.sweeps, 50);
-  // The marginal half-widths of the linearised pair: sqrt of the diagonal of (D'D)^-1.
-  Eigen::MatrixXd D(bins, 2);
-  D.col(0) = signature(shape, model.followed_by(gain, b));
-  D.col(1) = signature(gain, model.with(shape, a));
-  const Eigen::Matrix2d cov = (D.transpose() * D).inverse();
-  EXPECT_NEAR(std::abs(joint.cosine), std::abs(D.col(0).normalized().dot(D.col(1).normalized())),
-              1e-3);
-  EXPECT_GT(std::abs(joint.cosine), 0.3); // the two directions overlap
-  EXPECT_NEAR(joint.first.high - joint.first.u, std::sqrt(cov(0, 0)), 1e-3 * std::sqrt(cov(0, 0)));
-  EXPECT_NEAR(joint.second.u - joint.second.low, std::sqrt(cov(1, 1)), 1e-3 * std::sqrt(cov(1, 1)));
+  // The marginal half-widths of the linearised model: sqrt of the diagonal of (D'D)^-1.
+  Eigen::MatrixXd D(bins, 3);
+  D.col(0) = signature(shape, model.followed_by(drive, b).followed_by(gain, c));
+  D.col(1) = signature(gain, model.with(shape, a).with(drive, b));
+  D.col(2) = signature(drive, model.with(shape, a).followed_by(gain, c));
+  const Eigen::Matrix3d cov = (D.transpose() * D).inverse();
+  for (int i = 0; i < 3; ++i) {
+    const double sd = std::sqrt(cov(i, i));
+    EXPECT_NEAR(joint.fits[i].high - joint.fits[i].u, sd, 1e-3 * sd) << i;
+    EXPECT_NEAR(joint.fits[i].u - joint.fits[i].low, sd, 1e-3 * sd) << i;
+    EXPECT_GT(joint.collinearity[i], 0.3) << i; // the directions overlap
+  }
+  // For two, the collinearity is the |cosine| of the two signatures.
+  const JointFit pair = fit_jointly({&shape, &gain}, {0.0, 0.0}, model, fit, signature);
+  const Eigen::VectorXd s = signature(shape, model.followed_by(gain, pair.fits[1].u)),
+                        g = signature(gain, model.with(shape, pair.fits[0].u));
+  EXPECT_NEAR(pair.collinearity[0], std::abs(s.normalized().dot(g.normalized())), 1e-6);
+  EXPECT_NEAR(pair.collinearity[1], pair.collinearity[0], 1e-6);
 }
 
 TEST(JointFit, AppliesAFittedSensorAfterAndAMaterialBeforeTheMechanismFitted)
@@ -119,7 +131,7 @@ TEST(JointFit, AppliesAFittedSensorAfterAndAMaterialBeforeTheMechanismFitted)
   // The gain given the shape scales the shape too; the shape given the gain is not scaled.
   const CellEstimate gain_after = model.followed_by(gain, 0.1).cells(&shape, 0.2);
   const CellEstimate gain_before = model.with(gain, 0.1).cells(&shape, 0.2);
-  const CellEstimate rig_order = jointly_applied(gain, 0.1, shape, 0.2, model).base();
+  const CellEstimate rig_order = jointly_applied({{&gain, 0.1}, {&shape, 0.2}}, model).base();
   const CellEstimate expected = model.with(shape, 0.2).cells(&gain, 0.1);
   double moved = 0.0;
   for (int k = 0; k < bins; ++k) {
@@ -128,7 +140,15 @@ TEST(JointFit, AppliesAFittedSensorAfterAndAMaterialBeforeTheMechanismFitted)
     moved = std::max(moved, std::abs(gain_before.mean[k] - expected.mean[k]));
   }
   EXPECT_GT(moved, 1.0); // the gain of 0.1 on the shape's 0.2 x (100 +- 200) Pa
-  EXPECT_THROW(model.followed_by(gain, 0.1).followed_by(gain, 0.1), std::logic_error);
+  // Effects after the fitted one act in the order they were added: a second gain scales the
+  // first's.
+  const CellEstimate twice = model.followed_by(gain, 0.1).followed_by(gain, 0.2).cells(&shape, 0.2);
+  const CellEstimate given =
+      given_the_others({{&gain, 0.1}}, shape, model.followed_by(gain, 0.2)).cells(&shape, 0.2);
+  for (int k = 0; k < bins; ++k) {
+    EXPECT_NEAR(twice.mean[k], expected.mean[k] * 1.2, 1e-9);
+    EXPECT_NEAR(given.mean[k], twice.mean[k], 1e-9);
+  }
 }
 
 } // namespace
