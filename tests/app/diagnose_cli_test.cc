@@ -45,6 +45,8 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
   expect_bad_input(d + "--set \"diagnosis/contest share=1.5\" --recording \"left bottom=" + sample +
                        "\"",
                    "diagnosis/contest share");
+  expect_bad_input(d + "--set diagnosis/partners=-1 --recording \"left bottom=" + sample + "\"",
+                   "diagnosis/partners");
   expect_bad_input("rig " + rig_case + "--recording \"left bottom=" + sample + "\"",
                    "--recording is an option of beltsim diagnose");
   expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");
