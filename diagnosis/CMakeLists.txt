@@ -2,6 +2,7 @@
 # standard library and Eigen only: it works on plain traces, so its tests need no DEM.
 beltsim_plain_library(beltsim_diagnosis SOURCES
   alignment.cc
+  candidates.cc
   cell_estimate.cc
   cycle_cells.cc
   dem_mechanism.cc
