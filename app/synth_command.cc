@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <random>
 
 namespace beltsim::app {
@@ -47,23 +49,27 @@ void SynthCommand::parse_parameters(dealii::ParameterHandler& prm)
   case_.parse(prm);
   case_.require_fill();
   synth_.parse(prm, case_.rig.settings.pads.sample_interval);
-  if (synth_.effect && diagnosis::needs_simulation(*synth_.effect) && synth_.effect_size) {
-    const double change = *synth_.effect_size - mechanism_reference(case_.material, *synth_.effect);
-    with_mechanism(case_.material, *synth_.effect, change); // checks the material allows it
-  }
-  if (synth_.effect && !diagnosis::needs_simulation(*synth_.effect) && synth_.effect_size) {
+  MaterialParameters material = case_.material;
+  for (const SynthParameters::Effect& e : synth_.effects) {
+    if (!e.size)
+      continue;
+    if (diagnosis::needs_simulation(e.kind)) {
+      // Checks the material allows it.
+      material = with_mechanism(material, e.kind, *e.size - mechanism_reference(material, e.kind));
+      continue;
+    }
     // Most operators' ranges do not depend on the simulated pressures: check those now, before
     // anything runs; saturation and the noise floor are pressures and wait for the truth run.
     const auto at = [&](double pressure) {
       diagnosis::TraceContext c;
       c.reference_pressure = c.peak_pressure = pressure;
       c.stroke = case_.rig.drive.stroke;
-      return diagnosis::make_trace_mechanism(*synth_.effect, c);
+      return diagnosis::make_trace_mechanism(e.kind, c);
     };
     const auto one = at(1.0), two = at(2.0);
     if (one->reported(one->lower()) == two->reported(two->lower()) &&
         one->reported(one->upper()) == two->reported(two->upper()))
-      coordinate_of(*one, *synth_.effect_size);
+      coordinate_of(*one, *e.size);
   }
 }
 
@@ -80,10 +86,12 @@ double SynthCommand::coordinate_of(const diagnosis::Mechanism& op, double value)
 }
 
 SynthCommand::Recording SynthCommand::record(const RigRun& truth,
-                                             const diagnosis::Mechanism* effect, double u,
+                                             const std::vector<Operator>& operators,
                                              double full_scale) const
 {
-  const diagnosis::PadTraces pads = effect ? effect->apply(truth.pads, 0, u) : truth.pads;
+  diagnosis::PadTraces pads = truth.pads;
+  for (const Operator& op : operators)
+    pads = op.mechanism->apply(pads, 0, op.u);
   recordings::TekscanMovie movie;
   movie.saturation_pressure = full_scale;
   movie.noise_threshold = synth_.noise_threshold;
@@ -124,8 +132,7 @@ SynthCommand::Recording SynthCommand::record(const RigRun& truth,
 }
 
 double SynthCommand::rmse_rise(const RigRun& truth, const RigRun& reference,
-                               const diagnosis::Mechanism& effect, double u,
-                               double full_scale) const
+                               const std::vector<Operator>& operators, double full_scale) const
 {
   // Against a run of the case as it is, frame by frame: the global RMSE a rig engineer comparing
   // simulation and recording computes, packing differences and DEM noise included.
@@ -138,21 +145,18 @@ double SynthCommand::rmse_rise(const RigRun& truth, const RigRun& reference,
     }
     return std::sqrt(sum / n);
   };
-  return rmse(record(truth, &effect, u, full_scale)) /
-             rmse(record(truth, nullptr, 0.0, full_scale)) -
-         1.0;
+  return rmse(record(truth, operators, full_scale)) / rmse(record(truth, {}, full_scale)) - 1.0;
 }
 
 nlohmann::json SynthCommand::run(const RunContext& context)
 {
   dem::InterruptGuard interrupt;
   case_.dem.apply_threads();
-  // The hidden truth: other packings, a finer step, and a DEM effect in the material itself.
+  // The hidden truth: other packings, a finer step, and the DEM effects in the material itself.
   MaterialParameters material = case_.material;
-  std::optional<diagnosis::MechanismKind> effect = synth_.effect;
-  if (effect && diagnosis::needs_simulation(*effect))
-    material = with_mechanism(material, *effect,
-                              *synth_.effect_size - mechanism_reference(material, *effect));
+  for (const SynthParameters::Effect& e : synth_.effects)
+    if (diagnosis::needs_simulation(e.kind))
+      material = with_mechanism(material, e.kind, *e.size - mechanism_reference(material, e.kind));
   const std::uint64_t seed = case_.dem.seed + synth_.seed_offset;
   const RigRun truth =
       case_.run(seed, material, case_.dem.settings.time_step * synth_.time_step_factor,
@@ -163,30 +167,49 @@ nlohmann::json SynthCommand::run(const RunContext& context)
       for (double v : s.value)
         full_scale = std::max(full_scale, 2.0 * v);
 
-  // A sensor or rig-drive effect: its operator on the truth, sized to its value or concealed.
-  std::unique_ptr<diagnosis::Mechanism> op;
-  double u = 0.0, value = effect && synth_.effect_size ? *synth_.effect_size : 0.0;
+  // The sensor and rig-drive effects: their operators on the truth in the order of the rig, each
+  // sized to its value or concealed alone.
+  std::vector<std::unique_ptr<diagnosis::Mechanism>> kept;
+  std::vector<Operator> operators;
+  nlohmann::json effects = nlohmann::json::array();
   std::optional<RigRun> reference;
-  if (effect && !diagnosis::needs_simulation(*effect)) {
-    reference = case_.run(case_.dem.seed, case_.material, case_.dem.settings.time_step,
-                          case_.rig.settings.measurement.cycles, synth_.pads,
-                          "synth: the case as it is, for the RMSE");
-    op = diagnosis::make_trace_mechanism(
-        *effect, diagnosis::trace_context({truth.pads}, truth.clock, case_.rig.drive.stroke));
-    if (synth_.effect_size) {
-      u = coordinate_of(*op, *synth_.effect_size);
+  std::string told;
+  for (const SynthParameters::Effect& e : synth_.effects) {
+    const std::string name(diagnosis::mechanism_name(e.kind));
+    if (diagnosis::needs_simulation(e.kind)) {
+      effects.push_back({{"effect", name},
+                         {"parameter", diagnosis::dem_perturbation(e.kind).parameter},
+                         {"value", *e.size},
+                         {"rmse_increase", nullptr}});
+      told += ", " + name + " " + std::to_string(*e.size);
+      continue;
+    }
+    if (!reference)
+      reference = case_.run(case_.dem.seed, case_.material, case_.dem.settings.time_step,
+                            case_.rig.settings.measurement.cycles, synth_.pads,
+                            "synth: the case as it is, for the RMSE");
+    const diagnosis::Mechanism& op = *kept.emplace_back(diagnosis::make_trace_mechanism(
+        e.kind, diagnosis::trace_context({truth.pads}, truth.clock, case_.rig.drive.stroke)));
+    double u = 0.0;
+    if (e.size) {
+      u = coordinate_of(op, *e.size);
     } else {
-      double lo = 0.0, hi = op->upper();
+      double lo = 0.0, hi = op.upper();
       for (int k = 0; k < 40; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (rmse_rise(truth, *reference, *op, mid, full_scale) < synth_.concealed_rise ? lo : hi) =
+        (rmse_rise(truth, *reference, {{&op, mid}}, full_scale) < synth_.concealed_rise ? lo : hi) =
             mid;
       }
       u = 0.5 * (lo + hi);
-      value = op->reported(u);
     }
+    operators.push_back({&op, u});
+    effects.push_back({{"effect", name},
+                       {"parameter", op.parameter()},
+                       {"value", op.reported(u)},
+                       {"rmse_increase", rmse_rise(truth, *reference, {{&op, u}}, full_scale)}});
+    told += ", " + op.parameter() + " = " + std::to_string(op.reported(u));
   }
-  const Recording rec = record(truth, op.get(), u, full_scale);
+  const Recording rec = record(truth, operators, full_scale);
 
   recordings::TekscanMovie movie;
   movie.rows = synth_.rows;
@@ -203,22 +226,18 @@ nlohmann::json SynthCommand::run(const RunContext& context)
     output::write_file_atomically(context.output_dir / file, recordings::format_tekscan(movie));
     files[synth_.pads[p]] = (context.output_dir / file).string();
   }
-  const double rise = op ? rmse_rise(truth, *reference, *op, u, full_scale) : 0.0;
+  const std::optional<double> rise =
+      reference ? std::optional(rmse_rise(truth, *reference, operators, full_scale)) : std::nullopt;
   std::printf("Synth: %s%s, %zu pads, %zu frames each, truth seed %llu, time step %.3g s\n",
-              effect ? std::string(diagnosis::mechanism_name(*effect)).c_str() : "no effect",
-              op ? (", " + op->parameter() + " = " + std::to_string(value)).c_str() : "",
-              synth_.pads.size(), rec.sensels.empty() ? 0 : rec.sensels[0].size(),
+              synth_.effects.empty() ? "no effect" : "hidden", told.c_str(), synth_.pads.size(),
+              rec.sensels.empty() ? 0 : rec.sensels[0].size(),
               static_cast<unsigned long long>(seed),
               case_.dem.settings.time_step * synth_.time_step_factor);
-  if (op)
-    std::printf("  global RMSE against the case as it is rises by %.1f %%\n", 100.0 * rise);
+  if (rise)
+    std::printf("  global RMSE against the case as it is rises by %.1f %%\n", 100.0 * *rise);
   nlohmann::json summary = {
-      {"effect", effect ? std::string(diagnosis::mechanism_name(*effect)) : "none"},
-      {"parameter", op       ? nlohmann::json(op->parameter())
-                    : effect ? nlohmann::json(diagnosis::dem_perturbation(*effect).parameter)
-                             : nlohmann::json(nullptr)},
-      {"value", effect ? nlohmann::json(value) : nlohmann::json(nullptr)},
-      {"rmse_increase", op ? nlohmann::json(rise) : nlohmann::json(nullptr)},
+      {"effects", effects},
+      {"rmse_increase", rise ? nlohmann::json(*rise) : nlohmann::json(nullptr)},
       {"truth_seed", seed},
       {"time_step", case_.dem.settings.time_step * synth_.time_step_factor},
       {"full_scale_Pa", full_scale},

@@ -4,25 +4,41 @@
 #include "app/input_error.h"
 #include "recordings/pad_names.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace beltsim::app {
+namespace {
+
+// The items of a comma-separated list, without the spaces about them; none for a blank one.
+std::vector<std::string> comma_list(const std::string& text)
+{
+  std::vector<std::string> out;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    const auto first = item.find_first_not_of(' ');
+    if (first != std::string::npos)
+      out.push_back(item.substr(first, item.find_last_not_of(' ') - first + 1));
+  }
+  return out;
+}
+
+} // namespace
 
 void SynthParameters::declare(dealii::ParameterHandler& prm)
 {
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
-  std::string names = "none";
-  for (std::string_view n : diagnosis::mechanism_names)
-    names += "|" + std::string(n);
   prm.enter_subsection("synth");
-  prm.declare_entry("effect", "none", dealii::Patterns::Selection(names),
-                    "The effect hidden in the recordings (a diagnosis mechanism), or none.");
+  prm.declare_entry("effect", "none", dealii::Patterns::Anything(),
+                    "The effects hidden in the recordings, comma-separated diagnosis mechanisms "
+                    "(a real rig has several), or none.");
   declare_quantity(prm, "effect size", "auto", dealii::Patterns::Anything(), "parameter's unit",
-                   "The effect's parameter in the hidden truth (e.g. sensor/gain 1.05, "
-                   "material/rolling friction 0.5); auto: the size that raises the global RMSE "
-                   "against a run of the case by `concealed rise` (sensor and rig-drive "
-                   "effects).");
+                   "Each effect's parameter in the hidden truth, comma-separated in the order of "
+                   "synth/effect (e.g. sensor/gain 1.05, material/rolling friction 0.5); auto: "
+                   "the size at which that effect alone raises the global RMSE against a run of "
+                   "the case by `concealed rise` (sensor and rig-drive effects). One value for "
+                   "several effects: auto for each.");
   declare_quantity(prm, "concealed rise", "0.125", Double(0.001, 1.0), "-",
                    "Rise of the global RMSE against a run of the case that `auto` conceals the "
                    "effect at.");
@@ -56,17 +72,43 @@ void SynthParameters::declare(dealii::ParameterHandler& prm)
 void SynthParameters::parse(dealii::ParameterHandler& prm, double pad_sample_interval)
 {
   prm.enter_subsection("synth");
-  const std::string e = prm.get("effect");
-  effect = e == "none" ? std::nullopt : std::optional(diagnosis::mechanism_kind(e));
-  const std::string size = prm.get("effect size");
-  effect_size.reset();
-  if (size != "auto") {
-    std::istringstream in(size);
+  effects.clear();
+  std::string names;
+  for (std::string_view n : diagnosis::mechanism_names)
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  const std::vector<std::string> kinds = comma_list(prm.get("effect"));
+  for (const std::string& k : kinds) {
+    if (k == "none" && kinds.size() == 1)
+      break;
+    const auto known =
+        std::find(diagnosis::mechanism_names.begin(), diagnosis::mechanism_names.end(), k);
+    if (known == diagnosis::mechanism_names.end())
+      throw InputError("synth/effect: '" + k +
+                       "' is not a mechanism; allowed: none, or one or "
+                       "more of " +
+                       names);
+    const diagnosis::MechanismKind kind = diagnosis::mechanism_kind(k);
+    for (const Effect& e : effects)
+      if (e.kind == kind)
+        throw InputError("synth/effect: '" + k + "' is given twice");
+    effects.push_back({kind, std::nullopt});
+  }
+  const std::vector<std::string> sizes = comma_list(prm.get("effect size"));
+  if (sizes.size() != effects.size() && !(sizes.size() == 1 && sizes[0] == "auto"))
+    throw InputError("synth/effect size: '" + prm.get("effect size") + "' has " +
+                     std::to_string(sizes.size()) + " of the " + std::to_string(effects.size()) +
+                     " values synth/effect needs; allowed: one per effect, or auto");
+  for (std::size_t k = 0; k < sizes.size() && k < effects.size(); ++k) {
+    if (sizes[k] == "auto")
+      continue;
+    std::istringstream in(sizes[k]);
     double v = 0.0;
     if (!(in >> v) || !(in >> std::ws).eof())
-      throw InputError("synth/effect size: '" + size + "' is neither a number nor auto");
-    effect_size = v;
+      throw InputError("synth/effect size: '" + sizes[k] + "' is neither a number nor auto");
+    effects[k].size = v;
   }
+  std::stable_sort(effects.begin(), effects.end(),
+                   [](const Effect& a, const Effect& b) { return a.kind < b.kind; });
   concealed_rise = prm.get_double("concealed rise");
   noise_seed = static_cast<unsigned>(prm.get_integer("noise seed"));
   seed_offset = static_cast<unsigned>(prm.get_integer("seed offset"));
@@ -80,11 +122,10 @@ void SynthParameters::parse(dealii::ParameterHandler& prm, double pad_sample_int
   gain_jitter = prm.get_double("gain jitter");
   full_scale = prm.get_double("full scale");
   noise_threshold = prm.get_integer("noise threshold");
-  std::stringstream list(prm.get("pads"));
   pads.clear();
-  for (std::string item; std::getline(list, item, ',');) {
+  for (const std::string& item : comma_list(prm.get("pads"))) {
     try {
-      pads.push_back(recordings::require_pad_name(item.substr(item.find_first_not_of(' '))));
+      pads.push_back(recordings::require_pad_name(item));
     } catch (const std::exception& error) {
       throw InputError("synth/pads: '" + item + "': " + error.what());
     }
@@ -92,9 +133,11 @@ void SynthParameters::parse(dealii::ParameterHandler& prm, double pad_sample_int
   prm.leave_subsection();
   if (pads.empty())
     throw InputError("synth/pads: no pad given");
-  if (effect && diagnosis::needs_simulation(*effect) && !effect_size)
-    throw InputError("synth/effect size: auto conceals sensor and rig-drive effects only; " + e +
-                     " needs its material parameter's value");
+  for (const Effect& e : effects)
+    if (diagnosis::needs_simulation(e.kind) && !e.size)
+      throw InputError("synth/effect size: auto conceals sensor and rig-drive effects only; " +
+                       std::string(diagnosis::mechanism_name(e.kind)) +
+                       " needs its material parameter's value");
   if (frame_interval < pad_sample_interval)
     throw InputError("synth/frame interval: " + std::to_string(frame_interval) +
                      " s is shorter than the pads' sample interval " +

@@ -1,5 +1,5 @@
 #pragma once
-// Subsection `synth` of `beltsim synth`: the hidden effect, how the hidden-truth run differs
+// Subsection `synth` of `beltsim synth`: the hidden effects, how the hidden-truth run differs
 // from the case (other packings, a finer time step), and the pressure-mapping sensor that
 // records it (sensels, noise, gain jitter, 8-bit quantisation, noise threshold).
 
@@ -14,9 +14,14 @@ namespace beltsim::app {
 
 struct SynthParameters
 {
-  std::optional<diagnosis::MechanismKind> effect; ///< none: the null control
-  std::optional<double> effect_size; ///< the parameter's value in the truth; none: concealed
-  double concealed_rise = 0.125;     ///< of the global RMSE, when effect_size is auto
+  /// An effect hidden in the truth, and its parameter's value there (none: concealed).
+  struct Effect
+  {
+    diagnosis::MechanismKind kind;
+    std::optional<double> size;
+  };
+  std::vector<Effect> effects;   ///< in the order of the rig; none: the null control
+  double concealed_rise = 0.125; ///< of the global RMSE, for each effect sized auto
   unsigned noise_seed = 1;
   unsigned seed_offset = 1000; ///< truth packings: dem/seed + this
   double time_step_factor = 0.8;

@@ -52,6 +52,12 @@ TEST(DiagnoseCommand, RejectsBadInputNamingTheParameterOrFile)
   expect_bad_input("synth " + rig_case + "--set restart/file=/tmp/restart.bin", "restart/file");
   expect_bad_input("synth " + rig_case + "--set synth/effect=cohesion", "synth/effect size");
   expect_bad_input("synth " + rig_case + "--set synth/effect=sensor_glue", "synth/effect");
+  expect_bad_input("synth " + rig_case + "--set \"synth/effect=sensor_gain, sensor_gain\"",
+                   "synth/effect: 'sensor_gain' is given twice");
+  expect_bad_input("synth " + rig_case +
+                       "--set \"synth/effect=sensor_gain, sensor_creep\" "
+                       "--set \"synth/effect size=1.05\"",
+                   "synth/effect size: '1.05' has 1 of the 2 values");
   // A gain of 0.1 read as a change: out of range, known before any run.
   expect_bad_input("synth " + rig_case +
                        "--set synth/effect=sensor_gain --set \"synth/effect size=0.1\"",
@@ -107,6 +113,30 @@ TEST(DiagnoseCommand, NamesAHysteresisInSynthesisedRecordings)
   namespace fs = std::filesystem;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "diagnosis.md"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "summary.json"));
+}
+
+// Several effects at once, given in any order: hidden in the order of the rig (the sensor's gain
+// before its hysteresis), each at its value, each with its own rise of the RMSE alone.
+TEST(SynthCommand, HidesSeveralEffectsInTheOrderOfTheRig)
+{
+  const std::string dir = fresh_directory("synth_several");
+  const ProcessResult s = run_beltsim("synth " + rig_case + cheap +
+                                      "--set \"synth/effect=sensor_hysteresis, sensor_gain\" "
+                                      "--set \"synth/effect size=0.25, 1.05\" --json --output " +
+                                      dir);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto truth = s.summary();
+  ASSERT_EQ(truth["effects"].size(), 2u) << truth;
+  EXPECT_EQ(truth["effects"][0]["effect"], "sensor_gain");
+  EXPECT_EQ(truth["effects"][0]["parameter"], "sensor/gain");
+  EXPECT_NEAR(truth["effects"][0]["value"].get<double>(), 1.05, 1e-12);
+  EXPECT_EQ(truth["effects"][1]["effect"], "sensor_hysteresis");
+  EXPECT_NEAR(truth["effects"][1]["value"].get<double>(), 0.25, 1e-12);
+  for (const auto& e : truth["effects"])
+    EXPECT_GT(e["rmse_increase"].get<double>(), 0.0) << e;
+  EXPECT_GT(truth["rmse_increase"].get<double>(), 0.0);
+  for (const char* pad : {"left bottom", "left top", "right bottom", "right top"})
+    EXPECT_TRUE(std::filesystem::exists(truth["files"][pad].get<std::string>())) << pad;
 }
 
 // A DEM mechanism end to end on DEM recordings: rolling friction 0.88 where the case has 0.68,
