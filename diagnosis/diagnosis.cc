@@ -313,7 +313,8 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     MechanismFit fit = fit_on(rec_cells, *fitted, model);
     // The contest's secant at the one-step estimate is the first refinement.
     if (chosen->refined) {
-      out.first_estimate = chosen->library->reported(fit_on(rec_cells, *chosen->library, model, false).u);
+      const Mechanism& library = *chosen->library;
+      out.first_estimate = library.reported(fit_on(rec_cells, library, model, false).u);
       out.refinements = 1;
     }
     // A linear response from one perturbed run (or a first-order operator) is biased at an
