@@ -13,6 +13,7 @@ beltsim_plain_library(beltsim_diagnosis SOURCES
   located_windows.cc
   mechanism.cc
   mechanism_fit.cc
+  named_fit.cc
   noise_frame.cc
   score_test.cc
   simulation_model.cc

@@ -5,7 +5,7 @@
 
 #include "diagnosis/cell_estimate.h"
 #include "diagnosis/cycle_cells.h"
-#include "diagnosis/diagnosis.h"
+#include "diagnosis/diagnosis_result.h"
 #include "diagnosis/joint_fit.h"
 #include "diagnosis/noise_frame.h"
 #include "diagnosis/score_test.h"

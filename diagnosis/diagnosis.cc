@@ -3,9 +3,8 @@
 #include "diagnosis/alignment.h"
 #include "diagnosis/candidates.h"
 #include "diagnosis/cycle_cells.h"
-#include "diagnosis/distributions.h"
-#include "diagnosis/joint_fit.h"
 #include "diagnosis/mechanism_fit.h"
+#include "diagnosis/named_fit.h"
 #include "diagnosis/noise_frame.h"
 #include "diagnosis/score_test.h"
 #include "diagnosis/simulation_model.h"
@@ -16,7 +15,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 
 namespace beltsim::diagnosis {
 namespace {
@@ -285,178 +283,24 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   out.heldout_pad = n_pads > 1 ? input.pads[held_pad] : "";
 
   out.first_estimate = nan;
-  CycleCells fitted_cells = rec_cells; // the recording as the fitted simulation aligns it
-  // A fit whose CI holds today's model names nothing: what it is fitted to could be no effect.
-  struct
-  {
-    std::string mechanism, parameter, unit;
-    double estimate = nan, low = nan, high = nan, today = nan;
-  } dismissed;
-  // Before each fitted partner: the recording as the fit without it aligns it, and the fit.
-  std::vector<std::pair<CycleCells, CellEstimate>> without;
-  const CellEstimate sim_after = chosen ? [&] {
+  NamedFit named{base, rec_cells, {}, std::nullopt};
+  if (chosen) {
     const std::vector<std::size_t> index = cell_index(n_pads, bins, train_pads);
-    const Eigen::MatrixXd train_shift = phase_shift_direction(base, n_pads, bins, index);
-    // The training cells of the recording as `cells` aligns it, and their noise frame against
-    // `given`: the simulation, or it with a partner's fitted effect applied (the joint fit).
-    const auto training = [&](const CycleCells& cells, const SimulationModel& given) {
-      const CellEstimate rec = recording_estimate(
-          select_pads(select_cycles(cells, cycles.front(), train_end), train_pads));
-      return std::pair{rec.mean, noise_frame(rec.variance, given.base(), index, bins, train_shift)};
-    };
-    const auto fit_on = [&](const CycleCells& cells, const Mechanism& m,
-                            const SimulationModel& given, bool interval = true) {
-      const auto [rec_train, train_frame] = training(cells, given);
-      return fit_mechanism(m, given, index, rec_train, train_frame, interval);
-    };
-    const Mechanism* fitted = chosen->mechanism;
-    MechanismFit fit = fit_on(rec_cells, *fitted, model);
-    // The contest's secant at the one-step estimate is the first refinement.
-    if (chosen->refined) {
-      const Mechanism& library = *chosen->library;
-      out.first_estimate = library.reported(fit_on(rec_cells, library, model, false).u);
-      out.refinements = 1;
-    }
-    // A linear response from one perturbed run (or a first-order operator) is biased at an
-    // estimate several steps away: fit again to the secant through runs at the estimate, and
-    // again while the estimate leaves the secant's runs (the refinement says when it is there).
-    for (int pass = out.refinements; input.refine && pass < settings.refinements; ++pass) {
-      // A DEM mechanism's signature, and every refinement, is the secant through runs at its
-      // step: within a tenth of that step of the estimate, they are at the estimate already.
-      const bool secant = pass > 0 || needs_simulation(fitted->kind());
-      if (fit.u == 0.0 ||
-          (secant && std::abs(fit.u - fitted->step()) < 0.1 * std::abs(fitted->step())))
-        break;
-      std::unique_ptr<Mechanism> next = input.refine(*fitted, fitted->reported(fit.u));
-      if (!next)
-        break;
-      if (pass == 0)
-        out.first_estimate = fitted->reported(fit.u);
-      refinements.push_back(std::move(next));
-      fitted = refinements.back().get();
-      fit = fit_on(rec_cells, *fitted, model);
-      ++out.refinements;
-    }
-    // Step 1 put the recording's fundamental on the simulation's.  A mechanism that is
-    // asymmetric in phase (hysteresis, creep, lag) moves the fundamental of both: align again on
-    // the fitted simulation, and fit once more on the cells of that alignment.
-    const analysis::CycleClock first = out.recording_clock;
-    const auto keep_first_alignment = [&] {
-      out.recording_clock = first;
-      out.realignment = 0.0;
-      fitted_cells = rec_cells;
-    };
-    const auto realign = [&](const std::vector<PadTraces>& fitted_seeds) {
-      out.recording_clock = align_recording(input.recording, fitted_seeds, input.simulation_clock,
-                                            settings.discarded_cycles, settings.frequency_range);
-      // The nearer of the two starts a whole cycle apart: the cycles keep their numbers.
-      const double moved = (out.recording_clock.t_start - first.t_start) * first.frequency;
-      out.recording_clock.t_start -= std::round(moved) / out.recording_clock.frequency;
-      out.realignment = moved - std::round(moved);
-      fitted_cells = cycle_cells(input.recording, out.recording_clock, bins);
-      // The split into training and held-out cycles is the first alignment's: a realignment
-      // that loses one of its cycles at the recording's ends is not taken.
-      if (!std::includes(fitted_cells.cycle.begin(), fitted_cells.cycle.end(), cycles.begin(),
-                         cycles.end()))
-        keep_first_alignment();
-    };
-    realign(model.with(*fitted, fit.u).seeds());
-    fit = fit_on(fitted_cells, *fitted, model);
-    widen_for_signature_noise(fit, *fitted, [&](const Mechanism& m) {
-      return fit_on(fitted_cells, m, model, false).u;
-    });
-    const auto holds_today = [](const MechanismFit& f) { return f.low <= 0.0 && 0.0 <= f.high; };
-    const auto interval = [](const Mechanism& m, const MechanismFit& f) {
-      const double lo = m.reported(f.low), hi = m.reported(f.high);
-      return std::pair{std::min(lo, hi), std::max(lo, hi)};
-    };
-    if (holds_today(fit)) {
-      const auto [lo, hi] = interval(*fitted, fit);
-      dismissed = {fitted->name(), fitted->parameter(),     fitted->unit(), fitted->reported(fit.u),
-                   lo,             hi,                      fitted->reported(0.0)};
-      keep_first_alignment();
-      return base;
-    }
-    const auto report = [&](const MechanismFit& f) {
-      out.estimate = fitted->reported(f.u);
-      std::tie(out.ci_low, out.ci_high) = interval(*fitted, f);
-      out.signature_sd = std::abs(fitted->reported(f.u + f.signature_sd) - fitted->reported(f.u));
-    };
-    report(fit);
-    out.signature_reliability = fit.signature_reliability;
-    out.parameter = fitted->parameter();
-    out.unit = fitted->unit();
-    // The best was fitted as if alone, and absorbed some of its partners: each partner found
-    // in what the fitted ones leave is fitted with them, each given the others, then aligned
-    // again on the simulation with all (as for one) and fitted once more.  A partner whose
-    // joint fit holds today's model for one of them is only reported, and the search ends.
-    std::vector<Effect> joint{{fitted, fit.u}};
-    CellEstimate after = model.cells(fitted, fit.u);
-    for (int k = 0; k < settings.partners; ++k) {
-      Besides found = besides_the_fitted(candidates, joint, model, after, all, frame, fitted_cells,
-                                         recording_estimate(fitted_cells), settings.alpha);
-      if (found.mechanism.empty())
-        break;
-      const auto partner = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
-        return c.mechanism->name() == found.mechanism;
-      });
-      std::vector<const Mechanism*> members;
-      std::vector<double> start;
-      for (const Effect& e : joint)
-        members.push_back(e.mechanism), start.push_back(e.u);
-      members.push_back(partner->mechanism);
-      start.push_back(0.0);
-      out.besides.push_back(found);
-      const auto fit_jointly_on = [&](const CycleCells& cells, std::vector<double> from) {
-        return fit_jointly(
-            members, std::move(from), model,
-            [&](const Mechanism& m, const SimulationModel& given, bool interval) {
-              return fit_on(cells, m, given, interval);
-            },
-            [&](const Mechanism& m, const SimulationModel& given) {
-              const ProjectedFrame f = training(cells, given).second;
-              return Eigen::VectorXd(projected_change(m, given, index, f, m.step()) / m.step());
-            });
-      };
-      const auto effects = [&](const JointFit& j) {
-        std::vector<Effect> e;
-        for (std::size_t i = 0; i < members.size(); ++i)
-          e.push_back({members[i], j.fits[i].u});
-        return e;
-      };
-      const CycleCells cells_without = fitted_cells;
-      const analysis::CycleClock clock_without = out.recording_clock;
-      const double realignment_without = out.realignment;
-      JointFit all_fits = fit_jointly_on(fitted_cells, start);
-      realign(jointly_applied(effects(all_fits), model).seeds());
-      std::vector<double> from;
-      for (const MechanismFit& f : all_fits.fits)
-        from.push_back(f.u);
-      all_fits = fit_jointly_on(fitted_cells, std::move(from));
-      if (std::any_of(all_fits.fits.begin(), all_fits.fits.end(), holds_today)) {
-        fitted_cells = cells_without;
-        out.recording_clock = clock_without;
-        out.realignment = realignment_without;
-        break;
-      }
-      without.push_back({cells_without, std::move(after)});
-      report(all_fits.fits[0]);
-      for (std::size_t i = 1; i < members.size(); ++i) {
-        Besides& b = out.besides[i - 1];
-        b.fitted = true;
-        b.parameter = members[i]->parameter();
-        b.unit = members[i]->unit();
-        b.estimate = members[i]->reported(all_fits.fits[i].u);
-        std::tie(b.ci_low, b.ci_high) = interval(*members[i], all_fits.fits[i]);
-        b.collinearity = all_fits.collinearity[i];
-      }
-      joint = effects(all_fits);
-      after = jointly_applied(joint, model).base();
-    }
-    return after;
-  }()
-                                      : base;
-  if (!dismissed.mechanism.empty()) {
+    const FitInput fit_input{input,
+                             settings,
+                             model,
+                             rec_cells,
+                             all,
+                             frame,
+                             index,
+                             phase_shift_direction(base, n_pads, bins, index),
+                             cycles.front(),
+                             train_end,
+                             train_pads,
+                             bins};
+    named = fit_named(*chosen, candidates, fit_input, out, refinements);
+  }
+  if (named.dismissed) {
     out.mechanism = "unexplained";
     chosen = nullptr;
     out.first_estimate = nan;
@@ -483,7 +327,7 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     }
     return h;
   };
-  const Heldout before = heldout(rec_cells, base), after = heldout(fitted_cells, sim_after);
+  const Heldout before = heldout(rec_cells, base), after = heldout(named.cells, named.after);
   out.heldout_cycles_rmse_before = std::sqrt(before.cycles / n_phase);
   out.heldout_cycles_rmse_after = std::sqrt(after.cycles / n_phase);
   if (n_pads > 1) {
@@ -492,18 +336,19 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   }
   out.heldout_rmse_before = rmse(before);
   out.heldout_rmse_after = rmse(after);
-  for (std::size_t k = 0; k < without.size(); ++k)
-    out.besides[k].heldout_rmse_without = rmse(heldout(without[k].first, without[k].second));
+  for (std::size_t k = 0; k < named.without.size(); ++k)
+    out.besides[k].heldout_rmse_without =
+        rmse(heldout(named.without[k].first, named.without[k].second));
 
   // 7. The traces of the report, the recording as the final alignment places it.
-  const CellEstimate rec_fitted = chosen ? recording_estimate(fitted_cells) : rec;
+  const CellEstimate rec_fitted = chosen ? recording_estimate(named.cells) : rec;
   for (int p = 0; p < n_pads; ++p) {
     PadComparison c{input.pads[p], {}, {}, {}, {}};
     for (int b = 0; b < bins; ++b) {
       c.phase.push_back((b + 0.5) / bins);
       c.recording.push_back(rec_fitted.mean[p * bins + b]);
       c.before.push_back(base.mean[p * bins + b]);
-      c.after.push_back(sim_after.mean[p * bins + b]);
+      c.after.push_back(named.after.mean[p * bins + b]);
     }
     out.traces.push_back(std::move(c));
   }
@@ -515,13 +360,14 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
                   "(chi^2 = %.0f against %.0f expected, p = %.2f); the detection limits say "
                   "what that rules out.",
                   out.global.chi2, out.global.null_mean, out.p_value);
-  } else if (!dismissed.mechanism.empty()) {
+  } else if (named.dismissed) {
     std::snprintf(buffer, sizeof buffer,
                   "Mismatch %s, but no library mechanism explains it: the best, %s, fits "
                   "%s = %.4g %s, but its 95 %% CI (%.4g to %.4g) holds today's %.4g.",
-                  format_windows(out.located).c_str(), dismissed.mechanism.c_str(),
-                  dismissed.parameter.c_str(), dismissed.estimate, dismissed.unit.c_str(),
-                  dismissed.low, dismissed.high, dismissed.today);
+                  format_windows(out.located).c_str(), named.dismissed->mechanism.c_str(),
+                  named.dismissed->parameter.c_str(), named.dismissed->estimate,
+                  named.dismissed->unit.c_str(), named.dismissed->low, named.dismissed->high,
+                  named.dismissed->today);
   } else if (out.mechanism == "unexplained") {
     std::snprintf(
         buffer, sizeof buffer,
