@@ -12,10 +12,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace beltsim::app {
 namespace {
+
+// The limit of `mechanism` among `limits`; NaN if it has none.
+double limit_of(const std::vector<std::pair<std::string, double>>& limits,
+                const std::string& mechanism)
+{
+  for (const auto& [name, l] : limits)
+    if (name == mechanism)
+      return l;
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 double now()
 {
@@ -329,9 +340,12 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
                        {"step_estimate", r.estimate},
                        {"contest_lm", finite_or_null(r.contest_lm)},
                        {"contest_step_estimate", finite_or_null(r.contest_estimate)}});
-  nlohmann::json limits = nlohmann::json::object();
-  for (const auto& [name, limit] : d.detection_limits)
-    limits[name] = finite_or_null(limit);
+  const auto limits_of = [](const std::vector<std::pair<std::string, double>>& of) {
+    nlohmann::json limits = nlohmann::json::object();
+    for (const auto& [name, limit] : of)
+      limits[name] = finite_or_null(limit);
+    return limits;
+  };
   nlohmann::json inseparable = nlohmann::json::array();
   for (const diagnosis::Inseparable& p : d.inseparable)
     inseparable.push_back(
@@ -366,7 +380,7 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"ci_low", finite_or_null(d.ci_low)},
       {"ci_high", finite_or_null(d.ci_high)},
       {"ranking", ranking},
-      {"detection_limits", limits},
+      {"detection_limits", limits_of(d.detection_limits)},
       {"heldout_rmse_before_Pa", d.heldout_rmse_before},
       {"heldout_rmse_after_Pa", d.heldout_rmse_after},
       {"simulations", simulations_},
@@ -383,6 +397,8 @@ nlohmann::json DiagnoseCommand::summarise(const diagnosis::Diagnosis& d) const
       {"chi2", d.global.chi2},
       {"chi2_null_mean", d.global.null_mean},
       {"not_separable", inseparable},
+      {"test_z", d.test_z},
+      {"detection_limits_at_test", limits_of(d.detection_limits_at_test)},
       {"besides", besides},
       {"heldout_pad", d.heldout_pad},
       {"heldout_cycles_rmse_before_Pa", d.heldout_cycles_rmse_before},
@@ -413,16 +429,16 @@ void DiagnoseCommand::report(const diagnosis::Diagnosis& d) const
   for (const diagnosis::LocatedWindow& w : d.located)
     std::printf("  %-13s phase %.2f-%.2f  z %6.1f  %s\n", w.pad.c_str(), w.phase_start, w.phase_end,
                 w.max_z, w.kind.c_str());
-  std::printf("  %-20s %10s %10s %14s\n", "mechanism", "LM", "contest", "limit");
+  char at_test[32];
+  std::snprintf(at_test, sizeof at_test, "at |z| %.1f", d.test_z);
+  std::printf("  %-20s %10s %10s %14s %14s\n", "mechanism", "LM", "contest", "limit", at_test);
   for (const diagnosis::RankedMechanism& r : d.ranking) {
-    double limit = 0.0;
-    for (const auto& [name, l] : d.detection_limits)
-      if (name == r.mechanism)
-        limit = l;
     char contest[32] = "-";
     if (std::isfinite(r.contest_lm))
       std::snprintf(contest, sizeof contest, "%.1f", r.contest_lm);
-    std::printf("  %-20s %10.1f %10s %14.4g\n", r.mechanism.c_str(), r.lm, contest, limit);
+    std::printf("  %-20s %10.1f %10s %14.4g %14.4g\n", r.mechanism.c_str(), r.lm, contest,
+                limit_of(d.detection_limits, r.mechanism),
+                limit_of(d.detection_limits_at_test, r.mechanism));
   }
   std::printf("  %s\n", d.sentence.c_str());
   std::fflush(stdout);
@@ -439,17 +455,17 @@ void DiagnoseCommand::write(const RunContext& context, const nlohmann::json& sum
      << markdown_map(d, d.phase_bins) << "\nGlobal test: chi^2 = " << d.global.chi2 << " ("
      << d.global.null_mean << " expected), p = " << d.p_value
      << ".\n\n## Ranking (score test)\n\nLM is the score of the library's signature; a "
-        "contender's LM at its estimate, from runs there, ranks it.\n\n| mechanism | LM | LM at "
-        "estimate | detection limit |\n|---|---|---|---|\n";
+        "contender's LM at its estimate, from runs there, ranks it. The detection limit is the "
+        "smallest change that would show at |z| = 3; with "
+     << d.cycles << " cycles one mechanism alone makes the global test reject at |z| = " << d.test_z
+     << ".\n\n| mechanism | LM | LM at estimate | detection limit | limit at the test's "
+        "|z| |\n|---|---|---|---|---|\n";
   for (const diagnosis::RankedMechanism& r : d.ranking) {
     md << "| " << r.mechanism << " | " << r.lm << " | ";
     if (std::isfinite(r.contest_lm))
       md << r.contest_lm;
-    md << " | ";
-    for (const auto& [name, l] : d.detection_limits)
-      if (name == r.mechanism)
-        md << l;
-    md << " |\n";
+    md << " | " << limit_of(d.detection_limits, r.mechanism) << " | "
+       << limit_of(d.detection_limits_at_test, r.mechanism) << " |\n";
   }
   for (const diagnosis::Inseparable& p : d.inseparable)
     md << "\nNot separable: " << p.a << " and " << p.b << " (cosine " << p.cosine

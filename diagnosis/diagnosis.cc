@@ -3,6 +3,7 @@
 #include "diagnosis/alignment.h"
 #include "diagnosis/candidates.h"
 #include "diagnosis/cycle_cells.h"
+#include "diagnosis/distributions.h"
 #include "diagnosis/mechanism_fit.h"
 #include "diagnosis/named_fit.h"
 #include "diagnosis/noise_frame.h"
@@ -155,11 +156,18 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
   // 5. Rank, on all cells, with the phase shift projected out.
   const ProjectedFrame frame = noise_frame(rec.variance, base, all, bins, shift);
   const Eigen::VectorXd residual = frame.reduce(difference(rec.mean, base.mean));
+  // The global test below rejects on one score at p < alpha / (2 L): its |z| there.
+  const double tests = 2.0;
+  const double n_scores = static_cast<double>(std::max<std::size_t>(1, input.mechanisms.size()));
+  out.test_z = std::max(3.0, t_two_sided_quantile(settings.alpha / (tests * n_scores),
+                                                  static_cast<double>(rec_cells.rows()) - 1.0));
   std::vector<Candidate> candidates;
   for (const Mechanism* m : input.mechanisms) {
     const Candidate& c = candidates.emplace_back(score_candidate(*m, model, all, frame, residual));
     out.detection_limits.emplace_back(m->name(),
                                       detection_limit(*m, model, all, frame, c.reliability));
+    out.detection_limits_at_test.emplace_back(
+        m->name(), detection_limit(*m, model, all, frame, c.reliability, out.test_z));
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
@@ -178,7 +186,6 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     if (c.score.lm > 0.0)
       p_score = std::min(p_score, robust_score_p(frame, residual, c.signature.normalized(),
                                                  rec_cells, rec, c.bias));
-  const double tests = 2.0;
   out.p_value =
       std::min(1.0, tests * std::min(out.global.p_value,
                                      p_score * std::max<std::size_t>(1, candidates.size())));
@@ -358,8 +365,9 @@ Diagnosis diagnose(const DiagnosisInput& input, const DiagnosisSettings& setting
     std::snprintf(buffer, sizeof buffer,
                   "No mismatch: the recording agrees with the simulation within its noise "
                   "(chi^2 = %.0f against %.0f expected, p = %.2f); the detection limits say "
-                  "what that rules out.",
-                  out.global.chi2, out.global.null_mean, out.p_value);
+                  "what that rules out (at |z| = 3; with %d cycles one mechanism alone needs "
+                  "|z| = %.1f here).",
+                  out.global.chi2, out.global.null_mean, out.p_value, out.cycles, out.test_z);
   } else if (named.dismissed) {
     std::snprintf(buffer, sizeof buffer,
                   "Mismatch %s, but no library mechanism explains it: the best, %s, fits "

@@ -88,8 +88,12 @@ struct Diagnosis
   std::vector<RankedMechanism> ranking; // by LM, largest first
   std::vector<Inseparable> inseparable;
   std::vector<Besides> besides; // when a mechanism is named: partners in the order found
-
-  std::vector<std::pair<std::string, double>> detection_limits; // in the parameter's units
+  std::vector<std::pair<std::string, double>> detection_limits; // at |z| = 3 [parameter's unit]
+  // The |z| at which one candidate's score alone makes the global test reject (Bonferroni over
+  // its tests, t with cycles - 1 degrees of freedom, the cycles' variance taken as the model's),
+  // and the limits there: with few cycles the test is stricter than |z| = 3.
+  double test_z = 3.0;
+  std::vector<std::pair<std::string, double>> detection_limits_at_test;
   std::string heldout_pad;
   double heldout_rmse_before = 0.0, heldout_rmse_after = 0.0; // [Pa]
   double heldout_cycles_rmse_before = 0.0, heldout_cycles_rmse_after = 0.0;

@@ -10,7 +10,6 @@
 namespace beltsim::diagnosis {
 namespace {
 
-constexpr double z_detect = 3.0;
 constexpr double chi2_95 = 3.841458820694124; // chi^2_1 quantile at 0.95
 
 // Smallest t in (0, 1] of the segment a -> b at which g reaches `level`; g(a) < level <= g(b).
@@ -81,7 +80,7 @@ Eigen::VectorXd projected_change(const Mechanism& m, const SimulationModel& mode
 
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame,
-                       double reliability)
+                       double reliability, double z_detect)
 {
   // What of a signature from perturbed runs is their noise shows no change of the parameter;
   // the reliability is taken as half at least, as in the fit (v from few runs is itself noisy).

@@ -52,13 +52,13 @@ SignatureNoise signature_noise(const Mechanism& m, const SimulationModel& model,
                                const std::vector<std::size_t>& index, const ProjectedFrame& frame,
                                const Eigen::VectorXd& signature);
 
-// The smallest change of u whose projected change has norm 3, i.e. that the score test would
-// show at z = 3, in the directions the mechanism's range allows, counting only the signal of a
-// signature from perturbed runs (`reliability`, half of it at least); +inf if none within its
-// range.
+// The smallest change of u whose projected change has norm z_detect, i.e. that the score test
+// would show at that z (3: issue 14's definition), in the directions the mechanism's range
+// allows, counting only the signal of a signature from perturbed runs (`reliability`, half of
+// it at least); +inf if none within its range.
 double detection_limit(const Mechanism& m, const SimulationModel& model,
                        const std::vector<std::size_t>& index, const ProjectedFrame& frame,
-                       double reliability = 1.0);
+                       double reliability = 1.0, double z_detect = 3.0);
 
 struct MechanismFit
 {

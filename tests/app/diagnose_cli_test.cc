@@ -110,6 +110,10 @@ TEST(DiagnoseCommand, NamesAHysteresisInSynthesisedRecordings)
     scored = scored || (r["mechanism"] == "sensor_hysteresis" && r["lm"].get<double>() > 0.0);
   EXPECT_TRUE(scored) << d["ranking"];
   EXPECT_GT(d["detection_limits"]["sensor_hysteresis"].get<double>(), 0.0);
+  // 8 cycles: one score alone needs |z| > 3 to reject, and its limits lie further out.
+  EXPECT_GT(d["test_z"].get<double>(), 3.0);
+  EXPECT_GT(d["detection_limits_at_test"]["sensor_hysteresis"].get<double>(),
+            d["detection_limits"]["sensor_hysteresis"].get<double>());
   namespace fs = std::filesystem;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "diagnosis.md"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "d" / "summary.json"));

@@ -643,6 +643,36 @@ TEST(BelowDetectionLimit, IsReportedNoneNeverMisattributed)
   }
 }
 
+// The limits at the test's own |z|: one score alone rejects at p < alpha / (2 L), the t
+// quantile with cycles - 1 degrees of freedom, stricter than |z| = 3 with few cycles; a linear
+// operator's limit scales with it, and a gain at 1.5 times that limit is found (ranked first;
+// in one of the 3 draws it is not separable from creep, cosine 0.91).
+TEST(DetectionLimit, AtTheTestsZIsWhereOneMechanismAloneIsFound)
+{
+  for (std::uint64_t draw = 0; draw < 3; ++draw) {
+    const Case c(700 + draw);
+    const Diagnosis null = c.run(recording_with(c.rig, nullptr, 0.0, 800 + draw));
+    const double tests = 2.0 * static_cast<double>(c.library.size());
+    EXPECT_NEAR(null.test_z, t_two_sided_quantile(0.01 / tests, null.cycles - 1.0), 1e-9);
+    EXPECT_GT(null.test_z, 3.0);
+    const auto limit = [](const auto& limits) {
+      return std::find_if(limits.begin(), limits.end(),
+                          [](const auto& l) { return l.first == "sensor_gain"; })
+          ->second;
+    };
+    const double at_3 = limit(null.detection_limits),
+                 at_test = limit(null.detection_limits_at_test);
+    EXPECT_NEAR(at_test / at_3, null.test_z / 3.0, 1e-4 * null.test_z);
+    const std::unique_ptr<Mechanism> gen = generator(c.rig, MechanismKind::sensor_gain);
+    const Diagnosis d = c.run(recording_with(c.rig, gen.get(), 1.5 * at_test, 800 + draw));
+    std::printf("test z %.2f, gain limits %.4f and %.4f: %s\n", null.test_z, at_3, at_test,
+                d.sentence.c_str());
+    EXPECT_TRUE(d.mismatch) << d.sentence;
+    ASSERT_FALSE(d.ranking.empty());
+    EXPECT_EQ(d.ranking.front().mechanism, "sensor_gain") << d.sentence;
+  }
+}
+
 TEST(OutOfLibrary, IsReportedUnexplained)
 {
   // A stick-slip bump on one pad at one phase: no library mechanism makes it.
