@@ -19,7 +19,7 @@ NamedFit fit_named(const Candidate& chosen, const std::vector<Candidate>& candid
   const std::vector<long>& cycles = rec_cells.cycle;
   NamedFit result{model.base(), rec_cells, {}, std::nullopt};
   // The training cells of the recording as `cells` aligns it, and their noise frame against
-  // `given`: the simulation, or it with a partner's fitted effect applied (the joint fit).
+  // `given`: the simulation, or it with the other fitted effects applied (the joint fit).
   const auto training = [&](const CycleCells& cells, const SimulationModel& given) {
     const CellEstimate rec = recording_estimate(
         select_pads(select_cycles(cells, in.first_cycle, in.train_end), in.train_pads));

@@ -583,6 +583,32 @@ TEST(ThreeConcealed, AreFoundOneBesidesTheOtherAndSizedJointly)
   EXPECT_GE(found, 8);
 }
 
+// With diagnosis/partners = 0 the named mechanism is fitted alone, as if nothing were besides
+// it: the first draw of TwoConcealed gives the under-travel alone, with its one-effect CI.
+TEST(Partners, NoneAllowedFitsTheNamedMechanismAlone)
+{
+  const Case c(101);
+  const auto under_travel = generator(c.rig, MechanismKind::rig_compliance);
+  const auto hysteresis = generator(c.rig, MechanismKind::sensor_hysteresis);
+  const double u = concealed_size(c.rig, *under_travel, 202, concealed_rise);
+  const double h = concealed_size(c.rig, *hysteresis, 202, concealed_rise);
+  std::mt19937_64 rng(202);
+  const PadTraces rec = c.rig.recording(
+      rng, [&](PadTraces p) { return hysteresis->apply(under_travel->apply(p, 0, u), 0, h); });
+  DiagnosisInput in{c.rig.pads, rec, c.sim, c.rig.simulation_clock(), {}, {}};
+  for (const auto& m : c.library)
+    in.mechanisms.push_back(m.get());
+  DiagnosisSettings alone;
+  alone.partners = 0;
+  const Diagnosis d = diagnose(in, alone), both = diagnose(in, DiagnosisSettings{});
+  EXPECT_EQ(d.mechanism, "rig_compliance") << d.sentence;
+  EXPECT_TRUE(d.besides.empty());
+  ASSERT_EQ(both.besides.size(), 1u);
+  // The fit without the partner is the one the joint fit reports as "without it".
+  EXPECT_NEAR(d.heldout_rmse_after, both.besides[0].heldout_rmse_without, 1e-9);
+  EXPECT_NE(d.estimate, both.estimate);
+}
+
 TEST(NullControl, ReportsNoneInAtLeast19Of20NoiseDraws)
 {
   int none = 0;
