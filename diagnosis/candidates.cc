@@ -147,9 +147,7 @@ Besides besides_the_fitted(const std::vector<Candidate>& candidates,
   std::vector<std::string> taken;
   for (std::size_t j = 0; j < fitted.size(); ++j) {
     const Mechanism& m = *fitted[j].mechanism;
-    std::vector<Effect> others = fitted;
-    others.erase(others.begin() + static_cast<std::ptrdiff_t>(j));
-    const SimulationModel given = given_the_others(std::move(others), m, model);
+    const SimulationModel given = given_all_but(fitted, j, model);
     const double u = fitted[j].u, h = 0.1 * std::abs(m.step());
     const double lo = std::max(m.lower(), u - h), hi = std::min(m.upper(), u + h);
     own.col(static_cast<Eigen::Index>(j)) =

@@ -31,38 +31,37 @@ SimulationModel jointly_applied(std::vector<Effect> effects, const SimulationMod
   return out;
 }
 
-SimulationModel given_the_others(std::vector<Effect> fixed, const Mechanism& fitted,
-                                 const SimulationModel& model)
+SimulationModel given_all_but(const std::vector<Effect>& effects, std::size_t fitted,
+                              const SimulationModel& model)
 {
+  std::vector<Effect> fixed = effects;
+  fixed.erase(fixed.begin() + static_cast<std::ptrdiff_t>(fitted));
   in_rig_order(fixed);
+  const MechanismKind kind = effects[fitted].mechanism->kind();
   SimulationModel out = model;
   for (const Effect& e : fixed)
-    out = e.mechanism->kind() < fitted.kind() ? out.with(*e.mechanism, e.u)
-                                              : out.followed_by(*e.mechanism, e.u);
+    out = e.mechanism->kind() < kind ? out.with(*e.mechanism, e.u)
+                                     : out.followed_by(*e.mechanism, e.u);
   return out;
 }
 
-JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms, std::vector<double> start,
-                     const SimulationModel& model, const ConditionalFit& fit,
-                     const ProjectedSignature& signature)
+JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms,
+                     const std::vector<double>& start, const SimulationModel& model,
+                     const ConditionalFit& fit, const ProjectedSignature& signature)
 {
   const std::size_t n = mechanisms.size();
-  std::vector<double>& u = start;
-  const auto given = [&](std::size_t i) {
-    std::vector<Effect> others;
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i)
-        others.push_back({mechanisms[j], u[j]});
-    return given_the_others(std::move(others), *mechanisms[i], model);
-  };
+  std::vector<Effect> at;
+  for (std::size_t i = 0; i < n; ++i)
+    at.push_back({mechanisms[i], start[i]});
+  const auto given = [&](std::size_t i) { return given_all_but(at, i, model); };
   JointFit out;
   for (out.sweeps = 1; out.sweeps <= 50; ++out.sweeps) {
     bool still = true;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = n - 1 - k; // the newest first, the first last
       const double next = fit(*mechanisms[i], given(i), false).u;
-      still = still && std::abs(next - u[i]) < 1e-3 * std::abs(mechanisms[i]->step());
-      u[i] = next;
+      still = still && std::abs(next - at[i].u) < 1e-3 * std::abs(mechanisms[i]->step());
+      at[i].u = next;
     }
     if (still)
       break;

@@ -23,10 +23,11 @@ struct Effect
 // then the drive, then the sensor (the order of MechanismKind).
 SimulationModel jointly_applied(std::vector<Effect> effects, const SimulationModel& model);
 
-// The simulation in which `fitted` acts among the fixed effects in the order of the rig: those
-// before it on the seeds (`with`), those after it on every trace it gives (`followed_by`).
-SimulationModel given_the_others(std::vector<Effect> fixed, const Mechanism& fitted,
-                                 const SimulationModel& model);
+// The simulation in which the mechanism of effects[fitted] is fitted, the others fixed at their
+// sizes in the order of the rig: those before it on the seeds (`with`), those after it on every
+// trace it gives (`followed_by`).
+SimulationModel given_all_but(const std::vector<Effect>& effects, std::size_t fitted,
+                              const SimulationModel& model);
 
 // Fits a mechanism on the training cells with `given` as the simulation (fitted effects
 // applied), with its interval or only the estimate, and gives its projected change per unit u
@@ -50,8 +51,8 @@ struct JointFit
 // first last, from `start`, until a sweep moves none by more than a thousandth of its step (at
 // most 50 sweeps; the alternation converges by R^2 a sweep).  Each interval is widened for the
 // others' uncertainty, then for its signature runs' noise (widen_for_signature_noise).
-JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms, std::vector<double> start,
-                     const SimulationModel& model, const ConditionalFit& fit,
-                     const ProjectedSignature& signature);
+JointFit fit_jointly(const std::vector<const Mechanism*>& mechanisms,
+                     const std::vector<double>& start, const SimulationModel& model,
+                     const ConditionalFit& fit, const ProjectedSignature& signature);
 
 } // namespace beltsim::diagnosis

@@ -132,9 +132,9 @@ NamedFit fit_named(const Candidate& chosen, const std::vector<Candidate>& candid
     members.push_back(partner->mechanism);
     start.push_back(0.0);
     out.besides.push_back(found);
-    const auto fit_jointly_on = [&](const CycleCells& cells, std::vector<double> from) {
+    const auto fit_jointly_on = [&](const CycleCells& cells, const std::vector<double>& from) {
       return fit_jointly(
-          members, std::move(from), model,
+          members, from, model,
           [&](const Mechanism& m, const SimulationModel& given, bool interval) {
             return fit_on(cells, m, given, interval);
           },
@@ -157,7 +157,7 @@ NamedFit fit_named(const Candidate& chosen, const std::vector<Candidate>& candid
     std::vector<double> from;
     for (const MechanismFit& f : all_fits.fits)
       from.push_back(f.u);
-    all_fits = fit_jointly_on(result.cells, std::move(from));
+    all_fits = fit_jointly_on(result.cells, from);
     if (std::any_of(all_fits.fits.begin(), all_fits.fits.end(), holds_today)) {
       result.cells = cells_without;
       out.recording_clock = clock_without;

@@ -144,7 +144,8 @@ TEST(JointFit, AppliesAFittedSensorAfterAndAMaterialBeforeTheMechanismFitted)
   // first's.
   const CellEstimate twice = model.followed_by(gain, 0.1).followed_by(gain, 0.2).cells(&shape, 0.2);
   const CellEstimate given =
-      given_the_others({{&gain, 0.1}}, shape, model.followed_by(gain, 0.2)).cells(&shape, 0.2);
+      given_all_but({{&shape, 0.0}, {&gain, 0.1}}, 0, model.followed_by(gain, 0.2))
+          .cells(&shape, 0.2);
   for (int k = 0; k < bins; ++k) {
     EXPECT_NEAR(twice.mean[k], expected.mean[k] * 1.2, 1e-9);
     EXPECT_NEAR(given.mean[k], twice.mean[k], 1e-9);
